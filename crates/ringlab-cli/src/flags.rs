@@ -326,3 +326,22 @@ mod tests {
         assert!(e.starts_with("--rpm = fast: "), "{e}");
     }
 }
+
+/// `--temperatures`: where a single-cycle study takes the pack temperatures from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum TemperaturesArg {
+    /// The steady thermal network at the operating point
+    #[default]
+    Network,
+    /// piston.temperature and liner.temperature_tdc / _bdc as configured
+    Config,
+}
+
+impl From<TemperaturesArg> for ringlab_core::ringpack::TemperatureSource {
+    fn from(t: TemperaturesArg) -> Self {
+        match t {
+            TemperaturesArg::Network => ringlab_core::ringpack::TemperatureSource::Network,
+            TemperaturesArg::Config => ringlab_core::ringpack::TemperatureSource::Configured,
+        }
+    }
+}

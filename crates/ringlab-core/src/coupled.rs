@@ -59,6 +59,12 @@ pub struct CoupledInputs {
 }
 
 impl CoupledInputs {
+    /// End-gap angle of ring `k` in this cycle (rad): the rotated one when given, else the
+    /// configured one.
+    pub fn gap_angle(&self, cfg: &Config, k: usize) -> f64 {
+        self.gap_angles.get(k).copied().or_else(|| cfg.rings.get(k).map(|r| r.gap_angle.si)).unwrap_or(0.0)
+    }
+
     pub fn from_config(cfg: &Config) -> Self {
         CoupledInputs {
             temps: PackTemperatures::from_config(cfg),
@@ -106,6 +112,8 @@ pub struct CoupledCycle {
     /// Gas/film passes run, and the last relative change of the land pressures.
     pub coupling_passes: usize,
     pub coupling_residual: f64,
+    /// The pack temperatures the cycle was solved at.
+    pub temps: PackTemperatures,
     pub warnings: Vec<String>,
 }
 
@@ -150,12 +158,13 @@ fn gas_options(cfg: &Config, warm: Option<GasState>) -> GasOptions {
 }
 
 /// Per-step film inputs of ring `k` from the engine cycle and the land pressures.
-fn film_inputs(cfg: &Config, k: usize, e: &EngineCycle, gas: &GasCycle, radial: &RadialModel, temps: &PackTemperatures) -> Result<Vec<FilmStepInput>, StudyError> {
+fn film_inputs(cfg: &Config, k: usize, e: &EngineCycle, gas: &GasCycle, radial: &RadialModel, inp: &CoupledInputs) -> Result<Vec<FilmStepInput>, StudyError> {
+    let temps = &inp.temps;
     let ring = cfg.rings.get(k).ok_or_else(|| crate::params::ConfigError::Invalid { path: "rings".into(), value: format!("ring {}", k + 1), requirement: "not in the pack".into() })?;
     let slot = ringpack::network_slot(cfg, k);
     // a ring that does not conform to a distorted bore carries its whole radial load on the
     // contact arcs only (docs/conform.md; the light gaps leak into the gas network)
-    let contact = open_conform::FilmContact::of_ring(cfg, k, temps)?;
+    let contact = open_conform::FilmContact::of_rotated_ring(cfg, k, temps, inp.gap_angle(cfg, k))?;
     let elastic = ringpack::elastic_load_per_land(cfg, ring)?;
     let oil = ringpack::oil(cfg)?;
     let liner = LinerTemperature { t_tdc_k: temps.liner_tdc_k, t_bdc_k: temps.liner_bdc_k };
@@ -204,7 +213,7 @@ fn film_inputs(cfg: &Config, k: usize, e: &EngineCycle, gas: &GasCycle, radial: 
 }
 
 fn solve_films(cfg: &Config, e: &EngineCycle, gas: &GasCycle, radial: &RadialModel, inp: &CoupledInputs) -> Result<(Vec<RingFilm>, Option<OilTransport>), StudyError> {
-    let inputs = (0..cfg.rings.len()).map(|k| film_inputs(cfg, k, e, gas, radial, &inp.temps)).collect::<Result<Vec<_>, _>>()?;
+    let inputs = (0..cfg.rings.len()).map(|k| film_inputs(cfg, k, e, gas, radial, inp)).collect::<Result<Vec<_>, _>>()?;
     oil::solve_films(cfg, inputs, &e.position, inp)
 }
 
@@ -287,7 +296,7 @@ pub fn solve_coupled(cfg: &Config, trace: Option<&PressureTrace>, inp: &CoupledI
     if gas.top_flutter {
         warnings.push(format!("{} ring flutters (changes flank within a stroke)", ring_name(cfg, top)));
     }
-    Ok(CoupledCycle { engine, gas, films, oil, radial, coupling_passes: passes, coupling_residual: residual, warnings })
+    Ok(CoupledCycle { engine, gas, films, oil, radial, coupling_passes: passes, coupling_residual: residual, temps: inp.temps.clone(), warnings })
 }
 
 fn oil_warnings(cfg: &Config, o: &OilTransport) -> Vec<String> {

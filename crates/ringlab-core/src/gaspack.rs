@@ -34,7 +34,8 @@ pub fn gas_pack(cfg: &Config, temps: &PackTemperatures, gap_angles: &[f64]) -> R
         let land_below = p.land_below(k).map(|l| l.clearance_m).unwrap_or(0.0);
         let ring_k = temps.ring(k);
         // light gaps in the distorted bore leak past the ring face (0 without a distortion)
-        let leak = open_conform::light_gap_leak_area(cfg, k, temps)?;
+        let gap_angle_rad = gap_angles.get(k).copied().unwrap_or(ring.gap_angle.si);
+        let leak = open_conform::light_gap_leak_area_rotated(cfg, k, temps, gap_angle_rad)?;
         Ok(RingGroove {
             ring_axial_height_m: ring.axial_height.si,
             groove_height_m: hot_groove_height(cfg, ring, ring_k, temps)?,
@@ -43,7 +44,7 @@ pub fn gas_pack(cfg: &Config, temps: &PackTemperatures, gap_angles: &[f64]) -> R
             ring_mass_kg: mass,
             ring_mean_diameter_m: bore - ring.radial_width.si,
             end_gap_hot_m: hot_end_gap(cfg, ring, ring_k, temps)?.max(1e-6),
-            gap_angle_rad: gap_angles.get(k).copied().unwrap_or(ring.gap_angle.si),
+            gap_angle_rad,
             face_leak_area_m2: leak,
         })
     };

@@ -143,12 +143,28 @@ pub fn solve_open(cfg: &Config, k: usize, inp: &OpenRingInput) -> Result<OpenRin
 /// [`ELEMENT_TRIES`]), no per-order verdicts; without a
 /// distortion the ring presses uniformly ([`OpenContact::ROUND`], no solve is run).
 pub fn open_contact(cfg: &Config, k: usize, temps: &PackTemperatures, p_back_pa: f64) -> Result<OpenContact, ConfigError> {
+    open_contact_rotated(cfg, k, temps, configured_gap(cfg, k)?, p_back_pa)
+}
+
+/// The configured end-gap angle of ring `k` (rad).
+fn configured_gap(cfg: &Config, k: usize) -> Result<f64, ConfigError> {
+    Ok(compression_ring(cfg, k)?.gap_angle.si)
+}
+
+/// [`open_contact`] with the ring's gap at `gap_angle_rad` in the bore frame instead of the
+/// configured angle: a ring that has rotated meets the bore distortion with its gap
+/// elsewhere, and the light gaps next to its free ends move with it.
+pub fn open_contact_rotated(cfg: &Config, k: usize, temps: &PackTemperatures, gap_angle_rad: f64, p_back_pa: f64) -> Result<OpenContact, ConfigError> {
     if !has_distortion(cfg) {
         compression_ring(cfg, k)?;
         return Ok(OpenContact::ROUND);
     }
     let gas = GasLoads { p_back: GasPressure::Uniform(p_back_pa), p_face: GasPressure::Uniform(0.0) };
     let mut inp = open_ring_input(cfg, k, Some(temps), config_distortion(cfg)?, gas)?;
+    if !gap_angle_rad.is_finite() {
+        return Err(ConfigError::Invalid { path: format!("{}.gap_angle", compression_ring(cfg, k)?.path()), value: format!("{gap_angle_rad} rad"), requirement: "the rotated gap angle must be finite".into() });
+    }
+    inp.gap_angle_rad = gap_angle_rad;
     inp.order_verdicts = false;
     let key = serde_json::to_string(&inp).map_err(|e| ConfigError::Invalid { path: "liner.bore_distortion".into(), value: "(open-ring input)".into(), requirement: e.to_string() })?;
     if let Some(c) = SOLVED.lock().unwrap_or_else(|e| e.into_inner()).as_ref().and_then(|m| m.get(&key)) {
@@ -175,6 +191,11 @@ pub fn open_contact(cfg: &Config, k: usize, temps: &PackTemperatures, p_back_pa:
 /// pressure is known, [`light_gap_leak_area_at`] takes it.
 pub fn light_gap_leak_area(cfg: &Config, k: usize, temps: &PackTemperatures) -> Result<f64, ConfigError> {
     light_gap_leak_area_at(cfg, k, temps, 0.0)
+}
+
+/// [`light_gap_leak_area`] of the ring with its gap at `gap_angle_rad` ([`open_contact_rotated`]).
+pub fn light_gap_leak_area_rotated(cfg: &Config, k: usize, temps: &PackTemperatures, gap_angle_rad: f64) -> Result<f64, ConfigError> {
+    Ok(open_contact_rotated(cfg, k, temps, gap_angle_rad, 0.0)?.leak_area_m2)
 }
 
 /// [`light_gap_leak_area`] with `p_back_pa` (gauge over the face pressure) of gas behind the
@@ -208,8 +229,14 @@ impl FilmContact {
     /// contact fraction in the configured distortion; the oil-control ring in full contact
     /// (its rails follow the bore).
     pub fn of_ring(cfg: &Config, k: usize, temps: &PackTemperatures) -> Result<Self, ConfigError> {
+        let gap = cfg.rings.get(k).map_or(0.0, |r| r.gap_angle.si);
+        Self::of_rotated_ring(cfg, k, temps, gap)
+    }
+
+    /// [`FilmContact::of_ring`] with the ring's gap at `gap_angle_rad` ([`open_contact_rotated`]).
+    pub fn of_rotated_ring(cfg: &Config, k: usize, temps: &PackTemperatures, gap_angle_rad: f64) -> Result<Self, ConfigError> {
         let share = match ringpack::network_slot(cfg, k) {
-            Some(_) => contact_fraction(cfg, k, temps)?,
+            Some(_) => open_contact_rotated(cfg, k, temps, gap_angle_rad, 0.0)?.contact_fraction.clamp(0.05, 1.0),
             None => 1.0,
         };
         Ok(FilmContact { share })

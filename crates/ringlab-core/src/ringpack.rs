@@ -35,6 +35,29 @@ pub struct PackTemperatures {
     pub ring_height_dt_k: Vec<f64>,
 }
 
+/// Where a single-cycle study takes the pack temperatures from (docs/model/thermal.md, "Pack
+/// temperatures"). A running-in schedule always runs the transient network.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TemperatureSource {
+    /// The steady thermal network at the operating point: the temperatures follow rpm,
+    /// throttle, cooling and the materials.
+    #[default]
+    Network,
+    /// `piston.temperature`, `liner.temperature_tdc` / `_bdc` as configured
+    /// ([`PackTemperatures::from_config`]).
+    Configured,
+}
+
+impl TemperatureSource {
+    pub fn name(self) -> &'static str {
+        match self {
+            TemperatureSource::Network => "network",
+            TemperatureSource::Configured => "configured",
+        }
+    }
+}
+
 /// Assembly temperature at which the cold gaps and clearances are given.
 pub const ASSEMBLY_K: f64 = 293.15;
 

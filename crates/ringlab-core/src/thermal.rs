@@ -9,7 +9,7 @@ use crate::cylinder::{wrap, CylinderCycle, PressureTrace, CYCLE_RAD};
 use crate::engine;
 use crate::error::StudyError;
 use crate::params::{Config, ConfigError};
-use crate::ringpack::{self, PackTemperatures};
+use crate::ringpack::{self, PackTemperatures, TemperatureSource};
 use ringlab_ring::thermal::{Convection, NetworkParams, Radiator, RingThermal, ThermalLoad, ThermalModel, ThermalState};
 use std::f64::consts::PI;
 
@@ -334,4 +334,13 @@ pub fn steady_operating_point(cfg: &Config, trace: Option<&PressureTrace>, cycle
 pub fn steady_pack_temperatures(cfg: &Config, trace: Option<&PressureTrace>) -> Result<(PackTemperatures, ThermalState), StudyError> {
     let s = steady_operating_point(cfg, trace, None)?;
     Ok((PackTemperatures::from_thermal(cfg, &s), s))
+}
+
+/// The pack temperatures a single-cycle study runs at: the steady network's at the
+/// operating point, or the configured ones.
+pub fn pack_temperatures(cfg: &Config, trace: Option<&PressureTrace>, source: TemperatureSource) -> Result<PackTemperatures, StudyError> {
+    match source {
+        TemperatureSource::Network => Ok(steady_pack_temperatures(cfg, trace)?.0),
+        TemperatureSource::Configured => Ok(PackTemperatures::from_config(cfg)),
+    }
 }

@@ -8,7 +8,7 @@ use common::{preset, with_orders, SECOND, TOP};
 use ringlab_core::conformability::{config_distortion, inline_distortion_file, leak_area_m2};
 use ringlab_core::open_conform::{light_gap_leak_area, light_gap_leak_area_at};
 use ringlab_core::gaspack;
-use ringlab_core::ringpack::{self, PackTemperatures};
+use ringlab_core::ringpack::{self, PackTemperatures, TemperatureSource};
 use ringlab_core::study::conform::{run_conform_study, ConformOptions};
 use ringlab_ring::conform::TemperatureState;
 
@@ -141,7 +141,8 @@ fn gas_behind_the_ring_raises_the_limit() {
 fn hot_state_is_the_gas_networks_hot_state() {
     let c = preset();
     let cold = run_conform_study(&c, &ConformOptions::default()).unwrap().summary;
-    let hot = run_conform_study(&c, &ConformOptions { state: TemperatureState::Hot, ..Default::default() }).unwrap().summary;
+    let configured = ConformOptions { state: TemperatureState::Hot, temperatures: TemperatureSource::Configured, ..Default::default() };
+    let hot = run_conform_study(&c, &configured).unwrap().summary;
     let t = PackTemperatures::from_config(&c);
     let top = c.rings.named("top").unwrap();
     let want = ringpack::hot_end_gap(&c, top, t.ring(TOP), &t).unwrap() * 1e3;
@@ -205,4 +206,43 @@ fn light_gaps_raise_blowby() {
     assert!(small >= round && small < 1.05 * round, "{small} vs {round}");
     let leaky = blowby(10.0);
     assert!(leaky > 1.5 * round, "{leaky} vs {round}");
+}
+
+#[test]
+fn the_hot_state_defaults_to_the_thermal_networks_temperatures() {
+    let c = preset();
+    let hot = run_conform_study(&c, &ConformOptions { state: TemperatureState::Hot, ..Default::default() }).unwrap().summary;
+    let (t, _) = ringlab_core::thermal::steady_pack_temperatures(&c, None).unwrap();
+    let top = c.rings.named("top").unwrap();
+    let want = ringpack::hot_end_gap(&c, top, t.ring(TOP), &t).unwrap() * 1e3;
+    assert!((hot.hot_end_gap_mm - want).abs() < 1e-12, "{} vs {want}", hot.hot_end_gap_mm);
+    // the network's ring is not the configured one: the source matters
+    let configured = PackTemperatures::from_config(&c);
+    assert!((t.ring(TOP) - configured.ring(TOP)).abs() > 1.0, "network {} K, configured {} K", t.ring(TOP), configured.ring(TOP));
+}
+
+#[test]
+fn the_whole_study_reports_the_temperatures_it_solved_at() {
+    use ringlab_core::study::conform::ConformStudy;
+    use ringlab_core::study::Study;
+    let c = preset();
+    let study = ConformStudy;
+    for (opts, name) in [
+        (ConformOptions { state: TemperatureState::Hot, ..Default::default() }, "network"),
+        (ConformOptions { state: TemperatureState::Hot, temperatures: TemperatureSource::Configured, ..Default::default() }, "configured"),
+        (ConformOptions::default(), "cold"),
+    ] {
+        let out = study.run(&c, &opts).unwrap();
+        let s = study.summary(&c, &opts, &out);
+        assert_eq!(s.temperatures, name);
+        let t = match name {
+            "network" => Some(ringlab_core::thermal::steady_pack_temperatures(&c, None).unwrap().0),
+            "configured" => Some(PackTemperatures::from_config(&c)),
+            _ => None,
+        };
+        let ring_c = t.as_ref().map_or(20.0, |t| t.ring(TOP) - 273.15);
+        let bore_c = t.as_ref().map_or(20.0, |t| t.liner_mean_k() - 273.15);
+        assert!((s.ring_temperature_c - ring_c).abs() < 1e-9, "{name}: ring {} vs {ring_c}", s.ring_temperature_c);
+        assert!((s.bore_temperature_c - bore_c).abs() < 1e-9, "{name}: bore {} vs {bore_c}", s.bore_temperature_c);
+    }
 }

@@ -142,3 +142,33 @@ fn the_face_load_of_the_open_ring_has_no_first_harmonic() {
         }
     }
 }
+
+/// A ring that has rotated meets the distortion with its gap elsewhere: the open solve, the
+/// gas network's face leak and the film's contact share follow the rotated gap angle, and the
+/// configured angle gives back the configured answer.
+#[test]
+fn the_open_ring_follows_its_rotated_gap() {
+    use ringlab_core::open_conform::{light_gap_leak_area_rotated, open_contact_rotated};
+    let c = preset();
+    let t = PackTemperatures::from_config(&c);
+    let gap0 = c.rings.get(TOP).unwrap().gap_angle.si;
+    assert_eq!(open_contact_rotated(&c, TOP, &t, gap0, 0.0).unwrap(), open_contact(&c, TOP, &t, 0.0).unwrap());
+    // the preset's order 2 has period 180°: a quarter turn puts the gap at the other extreme
+    let turned = gap0 + 0.5 * PI;
+    let (a0, a1) = (light_gap_leak_area(&c, TOP, &t).unwrap(), light_gap_leak_area_rotated(&c, TOP, &t, turned).unwrap());
+    assert!((a0 - a1).abs() > 0.05 * a0.max(a1), "leak area {a0} at the configured gap, {a1} turned by 90°");
+    assert!(open_contact_rotated(&c, TOP, &t, f64::NAN, 0.0).is_err());
+    let mut gaps: Vec<f64> = c.rings.iter().map(|r| r.gap_angle.si).collect();
+    gaps[TOP] = turned;
+    let pack = gaspack::gas_pack(&c, &t, &gaps).unwrap();
+    assert_eq!(pack.top.face_leak_area_m2, a1);
+    assert_eq!(FilmContact::of_rotated_ring(&c, TOP, &t, turned).unwrap().share, open_contact_rotated(&c, TOP, &t, turned, 0.0).unwrap().contact_fraction.clamp(0.05, 1.0));
+    // and the coupled cycle takes it
+    let mut c1 = c.clone();
+    c1.numerics.resolution_deg = 1.0;
+    let inp = CoupledInputs { gap_angles: gaps, ..CoupledInputs::from_config(&c1) };
+    let cyc = solve_coupled(&c1, None, &inp).unwrap();
+    let share = FilmContact::of_rotated_ring(&c1, TOP, &t, turned).unwrap().share;
+    let want = PI * c1.engine.bore.si * f64::from(c1.rings.get(TOP).unwrap().running_lands()) * share;
+    assert!((cyc.films[TOP].scale_m - want).abs() < 1e-12 * want, "{} vs {want}", cyc.films[TOP].scale_m);
+}

@@ -70,9 +70,13 @@ pub struct ConformArgs {
     #[arg(long, conflicts_with = "p_back")]
     pub worst: bool,
     /// cold: everything at 20 degC assembly temperature; hot: ring, liner and piston at the
-    /// configured temperatures
+    /// temperatures of --temperatures
     #[arg(long, value_name = "STATE", value_enum, default_value = "cold")]
     pub temperature_state: TemperatureArg,
+    /// Temperatures of the hot state: network = the steady thermal network at the operating
+    /// point; config = piston.temperature, liner.temperature_tdc / _bdc
+    #[arg(long, value_name = "SOURCE", value_enum, default_value = "network")]
+    pub temperatures: flags::TemperaturesArg,
     /// Per-order conformability limit reported in orders.csv (the contact solve is always thin-ring)
     #[arg(long, value_name = "VARIANT", value_enum, default_value = "thin-ring")]
     pub variant: LimitArg,
@@ -114,7 +118,7 @@ fn options(a: &ConformArgs, cfg: &mut ringlab_core::Config) -> Result<ConformOpt
         (None, true) => CycleGas::Worst,
         (None, false) => CycleGas::Given,
     };
-    Ok(ConformOptions { ring: a.ring.clone(), p_back_pa, state, variant, distortion_csv, cycle_gas })
+    Ok(ConformOptions { ring: a.ring.clone(), p_back_pa, state, variant, distortion_csv, cycle_gas, temperatures: a.temperatures.into() })
 }
 
 pub fn run(a: &ConformArgs) -> Result<(), CliError> {

@@ -30,6 +30,10 @@ pub struct CycleArgs {
     /// Crank-angle step in degrees, 0.05-5; a unit may be given ("0.5 deg") [default: numerics.resolution_deg, 0.5]
     #[arg(long, value_name = "D", allow_hyphen_values = true, value_parser = flags::degrees)]
     pub resolution_deg: Option<f64>,
+    /// Pack temperatures (rings, grooves, liner): network = the steady thermal network at this
+    /// operating point; config = piston.temperature, liner.temperature_tdc / _bdc
+    #[arg(long, value_name = "SOURCE", value_enum, default_value = "network")]
+    pub temperatures: flags::TemperaturesArg,
     /// Output folder [default: ringlab-cycle, or ringlab-cycle-2, -3 … when that one holds results]
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -82,7 +86,7 @@ pub fn load_trace(cfg: &Config, base: &std::path::Path) -> Result<Option<Pressur
 
 pub fn run(a: &CycleArgs) -> Result<(), CliError> {
     let cfg = apply_overrides(a.input.load_for_models()?, a)?;
-    let opts = CycleOptions { trace: load_trace(&cfg, &a.input.base_dir())? };
+    let opts = CycleOptions { trace: load_trace(&cfg, &a.input.base_dir())?, temperatures: a.temperatures.into() };
     let study = CycleStudy;
     let out_values = study.run(&cfg, &opts)?;
     let summary = super::summary_map(&study.summary(&cfg, &opts, &out_values));

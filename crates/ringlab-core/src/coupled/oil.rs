@@ -3,7 +3,6 @@
 //! transport in which every ring is fed by what the liner holds ahead of it.
 
 use super::{CoupledInputs, RingFilm};
-use crate::ringpack::PackTemperatures;
 use crate::error::StudyError;
 use crate::params::{Config, OilSupply};
 use crate::ringpack;
@@ -66,10 +65,10 @@ fn transport_options(cfg: &Config) -> TransportOptions {
     }
 }
 
-fn ring_film(cfg: &Config, k: usize, temps: &PackTemperatures, inputs: Vec<FilmStepInput>, cycle: FilmCycle, supply: Vec<Option<f64>>) -> Result<RingFilm, StudyError> {
+fn ring_film(cfg: &Config, k: usize, inp: &CoupledInputs, inputs: Vec<FilmStepInput>, cycle: FilmCycle, supply: Vec<Option<f64>>) -> Result<RingFilm, StudyError> {
     let ring = cfg.rings.get(k).ok_or_else(|| crate::params::ConfigError::Invalid { path: "rings".into(), value: format!("ring {}", k + 1), requirement: "not in the pack".into() })?;
     // per-metre results times the length of film that carries the load (the contact arcs)
-    let scale = crate::open_conform::FilmContact::of_ring(cfg, k, temps)?.film_length_m(cfg, ring);
+    let scale = crate::open_conform::FilmContact::of_rotated_ring(cfg, k, &inp.temps, inp.gap_angle(cfg, k))?.film_length_m(cfg, ring);
     let force_n: Vec<f64> = cycle.steps.iter().map(|s| s.friction_n_per_m * scale).collect();
     let power_w: Vec<f64> = force_n.iter().zip(&inputs).map(|(f, s)| (f * s.u_m_s).abs()).collect();
     let work_j: f64 = power_w.iter().zip(&inputs).map(|(p, s)| p * s.dt_s).sum();
@@ -116,7 +115,7 @@ pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_
         let mut films = Vec::with_capacity(n);
         for (k, (steps_k, cycle)) in inputs.into_iter().zip(cycles).enumerate() {
             let len = steps_k.len();
-            films.push(ring_film(cfg, k, &inp.temps, steps_k, cycle?, vec![None; len])?);
+            films.push(ring_film(cfg, k, inp, steps_k, cycle?, vec![None; len])?);
         }
         return Ok((films, None));
     }
@@ -138,7 +137,7 @@ pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_
     };
     let mut films = Vec::with_capacity(n);
     for (k, ((steps_k, cycle), supply_k)) in inputs.into_iter().zip(pack.rings).zip(pack.supply_m).enumerate() {
-        films.push(ring_film(cfg, k, &inp.temps, steps_k, cycle, supply_k)?);
+        films.push(ring_film(cfg, k, inp, steps_k, cycle, supply_k)?);
     }
     Ok((films, transport))
 }

@@ -19,7 +19,8 @@ use crate::conformability::{self, config_distortion, conform_input, leak_area_m2
 use crate::open_conform::{open_ring_input, ELEMENT_TRIES};
 use crate::error::StudyError;
 use crate::params::{Config, ConfigError};
-use crate::ringpack::PackTemperatures;
+use crate::ringpack::{PackTemperatures, TemperatureSource, ASSEMBLY_K};
+use crate::thermal;
 use ringlab_ring::conform::{parse_distortion_csv, run_conform, run_open_ring, GasLoads, GasPressure};
 use serde::Serialize;
 
@@ -40,6 +41,9 @@ pub struct ConformOptions {
     pub distortion_csv: Option<(String, PathBuf)>,
     /// Gas on the ring from the coupled cycle at the configured operating point.
     pub cycle_gas: CycleGas,
+    /// Temperatures of the hot state: the steady thermal network at the operating point
+    /// (default) or the configured ones.
+    pub temperatures: TemperatureSource,
 }
 
 /// Where the gas loads of the open-ring solve come from.
@@ -58,19 +62,32 @@ pub enum CycleGas {
 impl Default for ConformOptions {
     /// The top ring, cold, thin-ring limits, the configured distortion.
     fn default() -> Self {
-        ConformOptions { ring: "top".into(), p_back_pa: None, state: TemperatureState::default(), variant: LimitVariant::default(), distortion_csv: None, cycle_gas: CycleGas::Given }
+        ConformOptions { ring: "top".into(), p_back_pa: None, state: TemperatureState::default(), variant: LimitVariant::default(), distortion_csv: None, cycle_gas: CycleGas::Given, temperatures: TemperatureSource::default() }
     }
 }
 
-/// The study's input from a configuration and options (hot state at
-/// [`PackTemperatures::from_config`]). Bad CSV text is answered with its path and line.
+/// The pack temperatures of the study's hot state (the assembly temperature's when cold,
+/// where only the configured ones are looked at, and then not used).
+fn study_temperatures(cfg: &Config, opts: &ConformOptions) -> Result<PackTemperatures, StudyError> {
+    match opts.state {
+        TemperatureState::Hot => thermal::pack_temperatures(cfg, None, opts.temperatures),
+        TemperatureState::Cold => Ok(PackTemperatures::from_config(cfg)),
+    }
+}
+
+/// The study's input from a configuration and options (hot state at the temperatures of
+/// [`ConformOptions::temperatures`]). Bad CSV text is answered with its path and line.
 pub fn study_input(cfg: &Config, opts: &ConformOptions) -> Result<ConformInput, StudyError> {
+    study_input_at(cfg, opts, &study_temperatures(cfg, opts)?)
+}
+
+fn study_input_at(cfg: &Config, opts: &ConformOptions, temps: &PackTemperatures) -> Result<ConformInput, StudyError> {
     let k = ring_index(cfg, &opts.ring)?;
     let (distortion, notes) = match &opts.distortion_csv {
         Some((text, path)) => parse_distortion_csv(text, path).map_err(|source| StudyError::Conform { ring: opts.ring.clone(), source })?,
         None => (config_distortion(cfg)?, Vec::new()),
     };
-    let mut inp = conform_input(cfg, k, opts.state, &PackTemperatures::from_config(cfg), distortion)?;
+    let mut inp = conform_input(cfg, k, opts.state, temps, distortion)?;
     inp.variant = opts.variant;
     inp.notes = notes;
     if let Some(p) = opts.p_back_pa {
@@ -117,10 +134,12 @@ pub struct ConformOutput {
     pub closed_p_back_pa: f64,
     /// The cycle step the gas came from (`--crank-deg`, `--worst`).
     pub cycle: Option<CycleGasPoint>,
+    /// Ring and mean bore temperature of the hot state (K); None when cold.
+    pub hot_ring_bore_k: Option<(f64, f64)>,
 }
 
 /// Run the whole conform study. With gas from the cycle the ring is hot (the cycle runs
-/// at the configuration's temperatures) and the closed-ring solve takes the same net back
+/// at the study's hot temperatures) and the closed-ring solve takes the same net back
 /// pressure (≥ 0).
 pub fn run_conform_both(cfg: &Config, opts: &ConformOptions) -> Result<ConformOutput, StudyError> {
     let k = ring_index(cfg, &opts.ring)?;
@@ -131,15 +150,15 @@ pub fn run_conform_both(cfg: &Config, opts: &ConformOptions) -> Result<ConformOu
         }
         opts.state = TemperatureState::Hot;
     }
-    let mut closed_inp = study_input(cfg, &opts)?;
-    let temps = PackTemperatures::from_config(cfg);
+    let temps = study_temperatures(cfg, &opts)?;
+    let mut closed_inp = study_input_at(cfg, &opts, &temps)?;
     let hot = (opts.state == TemperatureState::Hot).then_some(&temps);
     let given = GasLoads { p_back: GasPressure::Uniform(opts.p_back_pa.unwrap_or(0.0)), p_face: GasPressure::Uniform(0.0) };
     let mut open_inp = open_ring_input(cfg, k, hot, closed_inp.distortion.clone(), given)?;
     let cycle = match opts.cycle_gas {
         CycleGas::Given => None,
-        CycleGas::CrankDeg(a) => Some(cycle_gas(cfg, k, Some(a), &open_inp)?),
-        CycleGas::Worst => Some(cycle_gas(cfg, k, None, &open_inp)?),
+        CycleGas::CrankDeg(a) => Some(cycle_gas(cfg, k, Some(a), &open_inp, &temps)?),
+        CycleGas::Worst => Some(cycle_gas(cfg, k, None, &open_inp, &temps)?),
     };
     if let Some((g, _)) = &cycle {
         open_inp.gas = g.clone();
@@ -175,7 +194,8 @@ pub fn run_conform_both(cfg: &Config, opts: &ConformOptions) -> Result<ConformOu
         Ok(r) => (Some(r), None),
         Err(e) => (None, Some(format!("open-ring solve did not settle on {:?} elements: {e}; only the closed-ring results are reported", ELEMENT_TRIES))),
     };
-    Ok(ConformOutput { closed, open, open_failure, gas: open_inp.gas, closed_p_back_pa: closed_inp.p_back_pa, cycle: cycle.map(|c| c.1) })
+    let hot_ring_bore_k = hot.map(|t| (t.ring(k), t.liner_mean_k()));
+    Ok(ConformOutput { closed, open, open_failure, gas: open_inp.gas, closed_p_back_pa: closed_inp.p_back_pa, cycle: cycle.map(|c| c.1), hot_ring_bore_k })
 }
 
 /// The open-ring keys of `summary.json` (lengths in µm, areas in mm², pressures in MPa).
@@ -241,6 +261,13 @@ pub struct ConformStudySummary {
     pub light_gap_leak_area_mm2: f64,
     #[serde(flatten)]
     pub open: OpenRingKeys,
+    /// `cold`, or where the hot temperatures came from: `network` or `configured`.
+    pub temperatures: String,
+    /// Ring and mean bore temperature of the solve (20 °C cold).
+    #[serde(rename = "ring_temperature_C")]
+    pub ring_temperature_c: f64,
+    #[serde(rename = "bore_temperature_C")]
+    pub bore_temperature_c: f64,
 }
 
 /// The conform study.
@@ -275,6 +302,12 @@ impl Study for ConformStudy {
             p_back_bar: out.closed_p_back_pa * 1e-5,
             light_gap_leak_area_mm2: leak_area_m2(&out.closed, cfg.engine.bore.si) * 1e6,
             open: OpenRingKeys::of(out),
+            temperatures: match out.hot_ring_bore_k {
+                Some(_) => opts.temperatures.name().into(),
+                None => "cold".into(),
+            },
+            ring_temperature_c: out.hot_ring_bore_k.map_or(ASSEMBLY_K, |t| t.0) - 273.15,
+            bore_temperature_c: out.hot_ring_bore_k.map_or(ASSEMBLY_K, |t| t.1) - 273.15,
         }
     }
 

@@ -9,6 +9,7 @@ use crate::coupled::{solve_coupled, CoupledInputs};
 use crate::error::StudyError;
 use crate::open_conform::gas_loads_at;
 use crate::params::{Config, ConfigError, DistortionOrder};
+use crate::ringpack::PackTemperatures;
 use ringlab_common::Qty;
 use ringlab_ring::conform::{run_open_ring, GasLoads, GasPressure, OpenRingInput};
 
@@ -45,7 +46,7 @@ fn pressures(cfg: &Config, k: usize, g: &ringlab_gas::GasStepResult) -> (f64, f6
 /// areas (a ring sealing all round has none) the smallest contact fraction, then the
 /// earliest angle. Every step of the cycle is searched, in parallel; the choice does not
 /// depend on the thread count.
-pub fn cycle_gas(cfg: &Config, k: usize, crank_deg: Option<f64>, base: &OpenRingInput) -> Result<(GasLoads, CycleGasPoint), StudyError> {
+pub fn cycle_gas(cfg: &Config, k: usize, crank_deg: Option<f64>, base: &OpenRingInput, temps: &PackTemperatures) -> Result<(GasLoads, CycleGasPoint), StudyError> {
     if let Some(a) = crank_deg {
         if !a.is_finite() {
             return Err(ConfigError::Invalid { path: "conform crank_deg".into(), value: format!("{a} deg"), requirement: "must be a finite crank angle".into() }.into());
@@ -64,7 +65,9 @@ pub fn cycle_gas(cfg: &Config, k: usize, crank_deg: Option<f64>, base: &OpenRing
             .collect();
     }
     let cfg = &cc;
-    let cyc = solve_coupled(cfg, None, &CoupledInputs::from_config(cfg))?;
+    let mut inputs = CoupledInputs::from_config(cfg);
+    inputs.temps = temps.clone();
+    let cyc = solve_coupled(cfg, None, &inputs)?;
     let steps = &cyc.gas.steps;
     let n = steps.len();
     let theta = &cyc.engine.theta;

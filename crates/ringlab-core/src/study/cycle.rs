@@ -10,7 +10,8 @@ use crate::engine_cycle::{peak_pressure, EngineCycle};
 use crate::error::StudyError;
 use crate::gaspack;
 use crate::params::Config;
-use crate::ringpack;
+use crate::ringpack::{self, TemperatureSource};
+use crate::thermal;
 use ringlab_common::{Cell, Table};
 use serde::Serialize;
 
@@ -22,6 +23,9 @@ pub struct CycleStudy;
 pub struct CycleOptions {
     /// A measured pressure trace, already read (for `pressure_model = "measured"`).
     pub trace: Option<PressureTrace>,
+    /// Pack temperatures: the steady thermal network at the operating point (default) or
+    /// the configured ones.
+    pub temperatures: TemperatureSource,
 }
 
 /// What the cycle study computes.
@@ -50,13 +54,17 @@ impl Study for CycleStudy {
     }
 
     fn run(&self, cfg: &Config, opts: &CycleOptions) -> Result<CycleOutput, StudyError> {
-        let cycle = solve_coupled(cfg, opts.trace.as_ref(), &CoupledInputs::from_config(cfg))?;
+        let mut inputs = CoupledInputs::from_config(cfg);
+        inputs.temps = thermal::pack_temperatures(cfg, opts.trace.as_ref(), opts.temperatures)?;
+        let cycle = solve_coupled(cfg, opts.trace.as_ref(), &inputs)?;
         let table = cycle_table(cfg, &cycle);
         Ok(CycleOutput { cycle, table })
     }
 
-    fn summary(&self, cfg: &Config, _opts: &CycleOptions, out: &CycleOutput) -> CycleSummary {
-        CycleSummary::of(cfg, &out.cycle)
+    fn summary(&self, cfg: &Config, opts: &CycleOptions, out: &CycleOutput) -> CycleSummary {
+        let mut s = CycleSummary::of(cfg, &out.cycle);
+        s.temperatures = opts.temperatures.name().into();
+        s
     }
 
     fn warnings(&self, out: &CycleOutput) -> Vec<String> {
@@ -155,6 +163,9 @@ pub struct RingFilmSummary {
     pub h_min_min_um: f64,
     pub asperity_share_mean: f64,
     pub film_cycles: usize,
+    /// The ring's temperature in this cycle.
+    #[serde(rename = "temperature_C")]
+    pub temperature_c: f64,
 }
 
 /// A compression ring in the gas network (`{ring}_flutter`, `{ring}_lift_max_um`).
@@ -214,6 +225,15 @@ pub struct CycleSummary {
     /// Gas/film passes of the coupled cycle and the last relative land-pressure change.
     pub coupling_passes: usize,
     pub coupling_residual: f64,
+    /// Where the pack temperatures came from: `network` or `configured`.
+    pub temperatures: String,
+    /// Ring-zone (groove) and liner temperatures of the cycle.
+    #[serde(rename = "groove_temperature_C")]
+    pub groove_temperature_c: f64,
+    #[serde(rename = "liner_tdc_temperature_C")]
+    pub liner_tdc_temperature_c: f64,
+    #[serde(rename = "liner_bdc_temperature_C")]
+    pub liner_bdc_temperature_c: f64,
 }
 
 impl CycleSummary {
@@ -227,7 +247,7 @@ impl CycleSummary {
                 .enumerate()
                 .map(|(k, f)| {
                     let share = f.cycle.steps.iter().map(|s| s.asperity_share).sum::<f64>() / f.cycle.steps.len().max(1) as f64;
-                    let s = RingFilmSummary { friction_power_w: f.mean_power_w, h_min_min_um: f.cycle.h_min_min_m() * 1e6, asperity_share_mean: share, film_cycles: f.cycle.cycles };
+                    let s = RingFilmSummary { friction_power_w: f.mean_power_w, h_min_min_um: f.cycle.h_min_min_m() * 1e6, asperity_share_mean: share, film_cycles: f.cycle.cycles, temperature_c: c.temps.ring(k) - 273.15 };
                     (ring_name(cfg, k), s)
                 })
                 .collect(),
@@ -261,6 +281,10 @@ impl CycleSummary {
             trapped_mass_loss_fraction: c.gas.cylinder_loss_kg_per_cycle / charge.total_mass,
             network,
             gas_mass_balance_residual: c.gas.mass_balance_residual,
+            temperatures: String::new(),
+            groove_temperature_c: c.temps.piston_k - 273.15,
+            liner_tdc_temperature_c: c.temps.liner_tdc_k - 273.15,
+            liner_bdc_temperature_c: c.temps.liner_bdc_k - 273.15,
             gap_separation_deg: ringlab_gas::SecondLandPath::separation_rad(gap(0), gap(1)).to_degrees(),
             oil_supply: match cfg.oil.supply_mode() {
                 crate::params::OilSupply::Flooded => "flooded".into(),
