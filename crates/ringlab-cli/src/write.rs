@@ -14,23 +14,25 @@ pub struct StudyFiles<'a> {
 }
 
 impl StudyFiles<'_> {
-    /// Create the output folder (an existing non-empty one needs --force) and write the
-    /// resolved configuration first, so a failed run still says what it was given.
+    /// Claim the output folder (an existing non-empty one needs --force, which removes what
+    /// ringlab wrote there before; see `ringlab_common::folder`) and write the resolved
+    /// configuration first, so a failed run still says what it was given.
     pub fn prepare(&self, dir: &Path, force: bool) -> Result<OutputDir, CliError> {
-        let out = OutputDir::prepare(dir, if force { Existing::Overwrite } else { Existing::Refuse })?;
+        let out = OutputDir::claim(dir, if force { Existing::Overwrite } else { Existing::Refuse })?;
         let toml = self.config.to_toml_string()?;
         out.write_bytes("config.toml", format!("# resolved ringlab configuration (ringlab {})\n{toml}", env!("CARGO_PKG_VERSION")).as_bytes())?;
         Ok(out)
     }
 }
 
-/// Write summary.json and warnings.json, print warnings on stderr and the summary on stdout.
+/// Write summary.json and warnings.json, mark the folder complete, print warnings on stderr and the summary on stdout.
 pub fn finish_study(out: &OutputDir, files: &StudyFiles, json: bool, study: &str) -> Result<(), CliError> {
     let mut summary = files.summary.clone();
     summary.insert("study".into(), Value::from(study));
     summary.insert("ringlab_version".into(), Value::from(env!("CARGO_PKG_VERSION")));
     out.write_json("summary.json", &summary)?;
     out.write_json("warnings.json", &files.warnings)?;
+    out.complete()?;
     for w in files.warnings {
         crate::errln!("warning: {w}");
     }

@@ -118,6 +118,24 @@ fn copy_dir(from: &Path, to: &Path) {
     }
 }
 
+/// Lock files and INCOMPLETE markers under `dir` (the linked repository folders are not
+/// searched).
+fn contract_leftovers(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let Ok(entries) = std::fs::read_dir(dir) else { return out };
+    for e in entries.flatten() {
+        let p = e.path();
+        let Ok(meta) = std::fs::symlink_metadata(&p) else { continue };
+        let name = e.file_name().to_string_lossy().to_string();
+        if meta.is_dir() {
+            out.extend(contract_leftovers(&p));
+        } else if name == ".ringlab-lock" || name == "INCOMPLETE" {
+            out.push(p);
+        }
+    }
+    out
+}
+
 #[test]
 fn readme_sh_parsing_follows_the_rules() {
     let text = "x\n```sh\nringlab a --b \"1 mm\" # c\ncargo x\nringlab d \\\n  --e 'f g'\n```\n```toml\nringlab no\n```\n";
@@ -185,6 +203,10 @@ fn every_readme_command_runs() {
         }
         if let Some(f) = stdout_file {
             std::fs::write(work.path().join(&f), &o.stdout).unwrap_or_else(|e| panic!("write {f}: {e}"));
+        }
+        // a study that finished leaves no lock and no INCOMPLETE marker anywhere
+        for left in contract_leftovers(work.path()) {
+            failures.push(format!("`{line}` finished but left `{}` behind", left.display()));
         }
     }
     eprintln!("{ran} README commands in {:.1} s", start.elapsed().as_secs_f64());

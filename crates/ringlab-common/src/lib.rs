@@ -1,7 +1,8 @@
 //! Pieces every ringlab crate shares: quantities with units at the input boundary, the keys
 //! of model variants chosen by name, and writing results (atomic files, output folders, CSV
-//! tables), and reading the files a user names with a size limit.
+//! tables, the output-folder contract of the command line), and reading the files a user names with a size limit.
 
+pub mod folder;
 pub mod input;
 pub mod output;
 pub mod units;

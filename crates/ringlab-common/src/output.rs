@@ -4,6 +4,9 @@
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use crate::folder::Claim;
 
 /// What can go wrong when writing results.
 #[derive(Debug, thiserror::Error)]
@@ -18,6 +21,10 @@ pub enum OutputError {
     Json { path: PathBuf, source: serde_json::Error },
     #[error("table `{path}`: row {row} has {got} values but the header has {expected} columns")]
     RowLength { path: PathBuf, row: usize, got: usize, expected: usize },
+    #[error("output folder `{path}` is in use by ringlab process {pid} (its lock file is `.ringlab-lock`; remove it if no ringlab runs there)")]
+    Locked { path: PathBuf, pid: u32 },
+    #[error("`{path}` is not a ringlab manifest ({message}); remove it to treat the folder as a new one")]
+    Manifest { path: PathBuf, message: String },
 }
 
 /// How to treat an existing output folder.
@@ -31,17 +38,52 @@ pub enum Existing {
     Resume,
 }
 
-/// A results folder. Created on [`OutputDir::prepare`]; all writes are atomic.
+/// A results folder. Created on [`OutputDir::prepare`] (or claimed, with the folder
+/// contract of [`crate::folder`], on [`OutputDir::claim`]); all writes are atomic.
 #[derive(Debug, Clone)]
 pub struct OutputDir {
     root: PathBuf,
+    claim: Option<Arc<Claim>>,
 }
 
 impl OutputDir {
     /// Create `root` (and parents). An existing non-empty folder is an error unless
     /// `existing` is `Overwrite` or `Resume`.
     pub fn prepare(root: impl AsRef<Path>, existing: Existing) -> Result<Self, OutputError> {
-        let root = root.as_ref().to_path_buf();
+        let root = Self::create(root.as_ref(), existing)?;
+        Ok(OutputDir { root, claim: None })
+    }
+
+    /// [`OutputDir::prepare`] under the folder contract ([`crate::folder`]): the folder is
+    /// locked while this value (or a sub-folder of it) lives; `Overwrite` removes the files
+    /// an earlier ringlab study wrote there (and only those); the folder carries the
+    /// `INCOMPLETE` marker until [`OutputDir::complete`].
+    pub fn claim(root: impl AsRef<Path>, existing: Existing) -> Result<Self, OutputError> {
+        let root = Self::create(root.as_ref(), existing)?;
+        let claim = Claim::take(&root, existing == Existing::Overwrite)?;
+        Ok(OutputDir { root, claim: Some(Arc::new(claim)) })
+    }
+
+    /// The study finished: remove the `INCOMPLETE` marker (nothing without a claim).
+    pub fn complete(&self) -> Result<(), OutputError> {
+        match &self.claim {
+            Some(c) => c.complete(),
+            None => Ok(()),
+        }
+    }
+
+    /// Note in the manifest that `name` (in this folder) was written by ringlab, for files
+    /// written by other code from [`OutputDir::file`]'s path (nothing without a claim).
+    pub fn record(&self, name: &str) -> Result<(), OutputError> {
+        let Some(c) = &self.claim else { return Ok(()) };
+        let full = self.root.join(name);
+        let rel = full.strip_prefix(c.root()).unwrap_or(&full);
+        let rel: Vec<String> = rel.components().map(|c| c.as_os_str().to_string_lossy().to_string()).collect();
+        c.record(&rel.join("/"))
+    }
+
+    fn create(root: &Path, existing: Existing) -> Result<PathBuf, OutputError> {
+        let root = root.to_path_buf();
         if root.exists() {
             if !root.is_dir() {
                 return Err(OutputError::NotADir(root));
@@ -56,39 +98,45 @@ impl OutputDir {
         } else {
             fs::create_dir_all(&root).map_err(|source| OutputError::Io { path: root.clone(), source })?;
         }
-        Ok(OutputDir { root })
+        Ok(root)
     }
 
     pub fn path(&self) -> &Path {
         &self.root
     }
 
-    /// Path of a file inside the folder.
+    /// Path of a file inside the folder. Code that writes it directly (plots) gets it here,
+    /// so a claimed folder's manifest lists it (best effort: a manifest that cannot be
+    /// written shows up at the next write through this folder).
     pub fn file(&self, name: &str) -> PathBuf {
+        let _ = self.record(name);
         self.root.join(name)
     }
 
-    /// A sub-folder (created if missing), e.g. one per variant.
+    /// A sub-folder (created if missing), e.g. one per variant; under the same claim.
     pub fn subdir(&self, name: &str) -> Result<OutputDir, OutputError> {
         let p = self.root.join(name);
         fs::create_dir_all(&p).map_err(|source| OutputError::Io { path: p.clone(), source })?;
-        Ok(OutputDir { root: p })
+        Ok(OutputDir { root: p, claim: self.claim.clone() })
     }
 
     pub fn write_bytes(&self, name: &str, bytes: &[u8]) -> Result<PathBuf, OutputError> {
-        let p = self.file(name);
+        self.record(name)?;
+        let p = self.root.join(name);
         write_atomic(&p, bytes)?;
         Ok(p)
     }
 
     pub fn write_json<T: serde::Serialize>(&self, name: &str, value: &T) -> Result<PathBuf, OutputError> {
-        let p = self.file(name);
+        self.record(name)?;
+        let p = self.root.join(name);
         write_json(&p, value)?;
         Ok(p)
     }
 
     pub fn write_table(&self, name: &str, table: &Table) -> Result<PathBuf, OutputError> {
-        let p = self.file(name);
+        self.record(name)?;
+        let p = self.root.join(name);
         table.write(&p)?;
         Ok(p)
     }
@@ -104,12 +152,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     }
     let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
-    {
-        let mut f = fs::File::create(&tmp).map_err(err)?;
-        f.write_all(bytes).map_err(err)?;
-        f.sync_all().map_err(err)?;
-    }
-    fs::rename(&tmp, path).map_err(|e| {
+    let written = fs::File::create(&tmp).and_then(|mut f| {
+        f.write_all(bytes)?;
+        f.sync_all()
+    });
+    // no temporary stays behind on any error path (a full disk, a vanished folder)
+    written.and_then(|()| fs::rename(&tmp, path)).map_err(|e| {
         let _ = fs::remove_file(&tmp);
         err(e)
     })

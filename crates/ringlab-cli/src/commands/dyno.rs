@@ -43,6 +43,7 @@ pub fn compute(args: &DynoArgs) -> Result<CommandOutput, CliError> {
     let json = summary_json(&args.file, &log, &steps, &overall);
     if let Some(out) = &out {
         crate::writers::dyno::write(out, &log, &steps, &overall, &json, args.png)?;
+        out.complete()?;
     }
     Ok(CommandOutput { text: summary_text(&log, &steps, &overall, out.as_ref()), json })
 }

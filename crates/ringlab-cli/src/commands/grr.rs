@@ -51,6 +51,7 @@ pub fn compute(args: &GrrArgs) -> Result<CommandOutput, CliError> {
     let json = result_json(&data, &res, &args.file);
     if let Some(out) = &out {
         crate::writers::grr::write(out, &data, &res, &json, args.png)?;
+        out.complete()?;
     }
     Ok(CommandOutput { text: summary_text(&data, &res, out.as_ref()), json })
 }

@@ -26,7 +26,7 @@ impl CommandOutput {
 }
 
 pub(crate) fn prepare_out(dir: &Path, force: bool) -> Result<OutputDir, CliError> {
-    Ok(OutputDir::prepare(dir, if force { Existing::Overwrite } else { Existing::Refuse })?)
+    Ok(OutputDir::claim(dir, if force { Existing::Overwrite } else { Existing::Refuse })?)
 }
 
 /// A string usable as a file stem: letters, digits, `-` and `_`.

@@ -15,7 +15,22 @@ pub struct ReportArgs {
 }
 
 pub fn run(a: &ReportArgs) -> Result<(), CliError> {
+    use ringlab_common::folder::{INCOMPLETE_MARKER, MANIFEST_FILE};
+    // a folder ringlab wrote is claimed while the page is written (not while its study
+    // runs), and the page goes into its manifest; its completeness stays what it was
+    let claimed = if a.dir.join(MANIFEST_FILE).is_file() {
+        let was_incomplete = a.dir.join(INCOMPLETE_MARKER).exists();
+        Some((ringlab_common::OutputDir::claim(&a.dir, ringlab_common::Existing::Resume)?, was_incomplete))
+    } else {
+        None
+    };
     let path = build_report(&a.dir)?;
+    if let Some((out, was_incomplete)) = &claimed {
+        out.record("report.html")?;
+        if !was_incomplete {
+            out.complete()?;
+        }
+    }
     crate::outln!("{}", path.display())?;
     if a.open {
         let opener = if cfg!(target_os = "macos") { "open" } else { "xdg-open" };

@@ -213,6 +213,7 @@ pub fn compute(args: &RoughArgs) -> Result<CommandOutput, CliError> {
     let json = summary_json(&rows, &groups, overall.as_ref(), &ro, kind, &warnings);
     if let Some(out) = &out {
         crate::writers::rough::write(out, &rows, &groups, &json, args.png, re.is_some())?;
+        out.complete()?;
     }
     Ok(CommandOutput { text: summary_text(&rows, &groups, &warnings, out.as_ref()), json })
 }

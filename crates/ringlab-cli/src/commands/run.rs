@@ -139,7 +139,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
         None => None,
     };
     let existing = if a.resume { Existing::Resume } else if a.flags.force { Existing::Overwrite } else { Existing::Refuse };
-    let out = OutputDir::prepare(crate::out_folder::resolve(a.out.as_deref(), "ringlab-out", a.flags.force, a.resume), existing)?;
+    let out = OutputDir::claim(crate::out_folder::resolve(a.out.as_deref(), "ringlab-out", a.flags.force, a.resume), existing)?;
     let config_text = format!("# resolved ringlab configuration (ringlab {})\n{}", env!("CARGO_PKG_VERSION"), cfg.to_toml_string()?);
     let schedule_text = toml::to_string(&schedule).map_err(|e| CliError::msg(e.to_string()))?;
     if a.resume {
@@ -213,7 +213,9 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
     }
     if !a.no_report {
         crate::commands::report::build_report(out.path())?;
+        out.record("report.html")?;
     }
+    out.complete()?;
     crate::write::print_summary(&summary, a.flags.json, out.path())?;
     Ok(())
 }

@@ -141,13 +141,14 @@ fn fit_cmd(a: &FitArgs) -> Result<String, CliError> {
     let groups = ringlab_doe::anova_groups::term_groups(&fit, &sel.points(a.coded), &sel.responses[0].1);
     let summary = fit_summary(&a.response, &fit, &sel, a.coded, sp.as_ref(), &groups);
     if let Some(dir) = &a.out {
-        let out = OutputDir::prepare(dir, if a.force { Existing::Overwrite } else { Existing::Refuse })?;
+        let out = OutputDir::claim(dir, if a.force { Existing::Overwrite } else { Existing::Refuse })?;
         out.write_json("fit.json", &serde_json::to_value(&summary)?)?;
         out.write_table("coefficients.csv", &coefficient_table(&fit))?;
         out.write_table("anova.csv", &anova_table(&fit, &groups))?;
         for (stem, fig) in crate::plots::doe::fit_figures(&sel, &a.response, &fit, a.coded) {
             ringlab_report::write_figure(&out, &stem, &fig, a.png)?;
         }
+        out.complete()?;
     }
     if a.json {
         return pretty(&summary);
@@ -192,8 +193,9 @@ fn optimize_cmd(a: &OptimizeArgs) -> Result<String, CliError> {
     let sel = data::select(&data, &names, &rnames)?;
     let (opt, summary) = optimize_selection(&sel, &goals, a.model.into(), a.seed)?;
     if let Some(dir) = &a.out {
-        let out = OutputDir::prepare(dir, if a.force { Existing::Overwrite } else { Existing::Refuse })?;
+        let out = OutputDir::claim(dir, if a.force { Existing::Overwrite } else { Existing::Refuse })?;
         out.write_json("optimum.json", &serde_json::to_value(&summary)?)?;
+        out.complete()?;
     }
     if a.json {
         return pretty(&summary);

@@ -113,16 +113,23 @@ fn prepare_dir(plan: &Plan, opts: &RunOptions) -> Result<OutputDir, CliError> {
     } else {
         Existing::Refuse
     };
-    let out = OutputDir::prepare(&opts.out, mode)?;
+    let out = OutputDir::claim(&opts.out, mode)?;
     let study_json = out.file("study.json");
     if opts.resume && study_json.exists() && !plan.study.same_as_stored(&files::read_text(&study_json)?) {
         return Err(DoeError::ResumeMismatch { dir: opts.out.clone(), study_file: opts.study_file.clone() }.into());
     }
     if opts.force && !opts.resume {
-        // Starting over: results of an earlier study in this folder must not leak in.
-        let runs = out.file(RUNS_DIR);
-        if runs.is_dir() {
-            std::fs::remove_dir_all(&runs).map_err(|source| ringlab_common::OutputError::Io { path: runs.clone(), source })?;
+        // Starting over: results of an earlier study in this folder must not leak in. The
+        // claim removed what its manifest lists; run records of a folder written without a
+        // manifest go too, by their own names (anything else in runs/ is the user's).
+        let runs = opts.out.join(RUNS_DIR);
+        if let Ok(entries) = std::fs::read_dir(&runs) {
+            for e in entries.flatten() {
+                let name = e.file_name().to_string_lossy().to_string();
+                if name.starts_with("run-") && name.ends_with(".json") && e.path().is_file() {
+                    std::fs::remove_file(e.path()).map_err(|source| ringlab_common::OutputError::Io { path: e.path(), source })?;
+                }
+            }
         }
     }
     out.write_json("study.json", &plan.study)?;
@@ -189,6 +196,7 @@ pub fn write_tables(out: &OutputDir, study: &ResolvedStudy, records: &[RunRecord
         s.extend(e);
     }
     out.write_json("summary.json", &summary)?;
+    out.complete()?;
     Ok(summary)
 }
 
@@ -202,7 +210,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, force: bool) -> Result<(ResolvedStudy
         shards.push(ShardRecords { origin: d.clone(), study, records: read_records(d)? });
     }
     let (study, recs) = study::merge(&shards)?;
-    let o = OutputDir::prepare(out, if force { Existing::Overwrite } else { Existing::Refuse })?;
+    let o = OutputDir::claim(out, if force { Existing::Overwrite } else { Existing::Refuse })?;
     o.write_json("study.json", &study)?;
     o.write_table("design.csv", &records::design_table(&study))?;
     if let Ok(cfg) = files::read_bytes(&dirs[0].join("config.toml")) {

@@ -44,8 +44,9 @@ fn read_dir_sorted(dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     for e in fs::read_dir(dir).map_err(err)? {
         let e = e.map_err(err)?;
         let name = e.file_name().to_string_lossy().to_string();
-        // hidden files include the temporaries of atomic writes in progress
-        if name.starts_with('.') {
+        // hidden files include the temporaries of atomic writes in progress and the folder
+        // contract's lock and manifest; the INCOMPLETE marker is not a result either
+        if name.starts_with('.') || name == ringlab_common::folder::INCOMPLETE_MARKER {
             continue;
         }
         v.push(e.path());
