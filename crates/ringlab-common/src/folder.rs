@@ -98,10 +98,11 @@ fn inside(rel: &str) -> bool {
     !rel.is_empty() && p.components().all(|c| matches!(c, Component::Normal(_)))
 }
 
-/// A temporary of [`write_atomic`] (`.NAME.tmp-PID`) whose process has ended.
+/// A temporary of [`write_atomic`] (`.NAME.tmp-PID-N`) whose process has ended.
 fn stale_temporary(name: &str) -> bool {
     let Some(rest) = name.strip_prefix('.') else { return false };
-    let Some((_, pid)) = rest.rsplit_once(".tmp-") else { return false };
+    let Some((_, tail)) = rest.rsplit_once(".tmp-") else { return false };
+    let pid = tail.split('-').next().unwrap_or("");
     pid.parse::<u32>().is_ok_and(|p| p != std::process::id() && !process_alive(p))
 }
 
@@ -166,15 +167,21 @@ impl Claim {
 
     /// Note that `rel` (relative to the claimed folder) was written.
     pub(crate) fn record(&self, rel: &str) -> Result<(), OutputError> {
-        let new = self.written.lock().unwrap_or_else(|e| e.into_inner()).insert(rel.to_string());
-        if new {
-            self.save()?;
+        // the manifest is written under the lock: studies write from several threads
+        let mut written = self.written.lock().unwrap_or_else(|e| e.into_inner());
+        if written.insert(rel.to_string()) {
+            self.save_locked(&written)?;
         }
         Ok(())
     }
 
     fn save(&self) -> Result<(), OutputError> {
-        let names: Vec<String> = self.written.lock().unwrap_or_else(|e| e.into_inner()).iter().cloned().collect();
+        let written = self.written.lock().unwrap_or_else(|e| e.into_inner());
+        self.save_locked(&written)
+    }
+
+    fn save_locked(&self, written: &BTreeSet<String>) -> Result<(), OutputError> {
+        let names: Vec<&String> = written.iter().collect();
         let mut s = serde_json::to_string_pretty(&names).map_err(|source| OutputError::Json { path: self.root.join(MANIFEST_FILE), source })?;
         s.push('\n');
         write_atomic(&self.root.join(MANIFEST_FILE), s.as_bytes())
@@ -188,8 +195,9 @@ impl Claim {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
             Err(e) => return Err(io(&marker)(e)),
         }
-        self.written.lock().unwrap_or_else(|e| e.into_inner()).remove(INCOMPLETE_MARKER);
-        self.save()
+        let mut written = self.written.lock().unwrap_or_else(|e| e.into_inner());
+        written.remove(INCOMPLETE_MARKER);
+        self.save_locked(&written)
     }
 
     pub(crate) fn root(&self) -> &Path {
@@ -216,5 +224,6 @@ mod tests {
         assert!(!stale_temporary(".a.csv"));
         // pid 4194305 is above Linux's pid_max limit, so never alive
         assert!(stale_temporary(".a.csv.tmp-4194305"));
+        assert!(stale_temporary(".a.csv.tmp-4194305-17"));
     }
 }

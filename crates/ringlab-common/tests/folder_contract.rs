@@ -118,3 +118,23 @@ fn a_plain_folder_has_no_contract_files() {
     out.complete().unwrap();
     assert_eq!(names(out.path()), ["a"]);
 }
+
+#[test]
+fn threads_writing_one_folder_all_reach_the_manifest() {
+    let d = tempfile::tempdir().unwrap();
+    let root = d.path().join("run");
+    let out = OutputDir::claim(&root, Existing::Refuse).unwrap();
+    std::thread::scope(|s| {
+        for t in 0..8 {
+            let o = out.clone();
+            s.spawn(move || {
+                for i in 0..20 {
+                    o.write_bytes(&format!("f{t}-{i}.txt"), b"x").unwrap();
+                }
+            });
+        }
+    });
+    out.complete().unwrap();
+    assert_eq!(manifest(&root).len(), 160);
+    assert!(names(&root).iter().all(|n| !n.contains(".tmp-")));
+}

@@ -94,3 +94,21 @@ fn a_vanishing_thermal_substep_is_refused() {
         }
     }
 }
+
+#[test]
+fn thermal_keys_have_physical_upper_bounds() {
+    // each of these passed a bare "> 0" check before: a typing error (an extra zero run
+    // away, 1e300) now gets the key and its range
+    let t = preset_text();
+    let i = t.find("[thermal]").expect("preset has a [thermal] section") + "[thermal]".len();
+    for (line, key, range) in [
+        ("piston_mass = \"1e300 kg\"", "thermal.piston_mass", "20"),
+        ("coolant_flow = \"100000 L/min\"", "thermal.coolant_flow", "1000"),
+        ("oil_to_coolant = \"1e9 W/K\"", "thermal.oil_to_coolant", "1"),
+        ("crown_thickness = \"1 m\"", "thermal.crown_thickness", "50"),
+        ("air_speed = \"1000 m/s\"", "thermal.air_speed", "100"),
+    ] {
+        let e = Config::from_toml_str(&format!("{}\n{line}{}", &t[..i], &t[i..]), "test.toml").unwrap_err().to_string();
+        assert!(e.contains(key) && e.contains(range), "{line}: {e}");
+    }
+}

@@ -203,40 +203,43 @@ impl Validate for ThermalParams {
         if !(2..=50).contains(&self.liner_zones) {
             c.fail("thermal.liner_zones", self.liner_zones.to_string(), "must be between 2 and 50".into());
         }
-        for (p, q) in [
-            ("thermal.crown_thickness", self.crown_thickness),
-            ("thermal.ring_belt_thickness", self.ring_belt_thickness),
-            ("thermal.head_wall_thickness", self.head_wall_thickness),
-            ("thermal.liner_wall_thickness", self.liner_wall_thickness),
-            ("thermal.flank_contact_gap", self.flank_contact_gap),
-            ("thermal.ring_liner_gap", self.ring_liner_gap),
-            ("thermal.radiator_core_depth", self.radiator_core_depth),
-            ("thermal.radiator_fin_thickness", self.radiator_fin_thickness),
-            ("thermal.radiator_fin_length", self.radiator_fin_length),
-            ("thermal.radiator_louver_pitch", self.radiator_louver_pitch),
+        // Ranges a real engine and its cooling can have (single cylinders from mopeds to
+        // large stationary engines, generous at both ends): a value outside is a typing
+        // error, not a design (docs/configuration.md, [thermal]).
+        for (p, q, lo, hi) in [
+            ("thermal.crown_thickness", self.crown_thickness, 1e-3, 50e-3),
+            ("thermal.ring_belt_thickness", self.ring_belt_thickness, 1e-3, 50e-3),
+            ("thermal.head_wall_thickness", self.head_wall_thickness, 1e-3, 100e-3),
+            ("thermal.liner_wall_thickness", self.liner_wall_thickness, 0.5e-3, 50e-3),
+            ("thermal.flank_contact_gap", self.flank_contact_gap, 0.1e-6, 1e-3),
+            ("thermal.ring_liner_gap", self.ring_liner_gap, 0.1e-6, 1e-3),
+            ("thermal.radiator_core_depth", self.radiator_core_depth, 5e-3, 200e-3),
+            ("thermal.radiator_fin_thickness", self.radiator_fin_thickness, 10e-6, 2e-3),
+            ("thermal.radiator_fin_length", self.radiator_fin_length, 1e-3, 50e-3),
+            ("thermal.radiator_louver_pitch", self.radiator_louver_pitch, 0.1e-3, 20e-3),
         ] {
-            c.positive(p, q);
+            c.range(p, q, lo, hi);
         }
-        for (p, q) in [("thermal.piston_mass", self.piston_mass), ("thermal.head_mass", self.head_mass), ("thermal.cylinder_mass", self.cylinder_mass)] {
-            c.positive(p, q);
+        for (p, q, lo, hi) in [("thermal.piston_mass", self.piston_mass, 0.01, 20.0), ("thermal.head_mass", self.head_mass, 0.1, 200.0), ("thermal.cylinder_mass", self.cylinder_mass, 0.1, 200.0)] {
+            c.range(p, q, lo, hi);
         }
-        c.positive("thermal.aluminium_specific_heat", self.aluminium_specific_heat);
-        c.positive("thermal.oil_specific_heat", self.oil_specific_heat);
-        c.positive("thermal.coolant_specific_heat", self.coolant_specific_heat);
-        c.positive("thermal.coolant_side_h", self.coolant_side_h);
-        c.non_negative("thermal.crown_oil_h", self.crown_oil_h);
-        c.non_negative("thermal.skirt_oil_h", self.skirt_oil_h);
-        c.positive("thermal.oil_conductivity", self.oil_conductivity);
-        c.positive("thermal.radiator_fin_conductivity", self.radiator_fin_conductivity);
-        c.positive("thermal.oil_volume", self.oil_volume);
-        c.positive("thermal.coolant_volume", self.coolant_volume);
-        c.positive("thermal.coolant_density", self.coolant_density);
-        c.non_negative("thermal.coolant_flow", self.coolant_flow);
-        c.positive("thermal.radiator_frontal_area", self.radiator_frontal_area);
-        c.non_negative("thermal.air_speed", self.air_speed);
-        c.non_negative("thermal.oil_to_coolant", self.oil_to_coolant);
-        c.non_negative("thermal.crankcase_to_ambient", self.crankcase_to_ambient);
-        c.non_negative("thermal.block_to_ambient", self.block_to_ambient);
+        c.range("thermal.aluminium_specific_heat", self.aluminium_specific_heat, 100.0, 2000.0);
+        c.range("thermal.oil_specific_heat", self.oil_specific_heat, 500.0, 4000.0);
+        c.range("thermal.coolant_specific_heat", self.coolant_specific_heat, 1000.0, 5000.0);
+        c.range("thermal.coolant_side_h", self.coolant_side_h, 10.0, 1e5);
+        c.range("thermal.crown_oil_h", self.crown_oil_h, 0.0, 1e5);
+        c.range("thermal.skirt_oil_h", self.skirt_oil_h, 0.0, 1e5);
+        c.range("thermal.oil_conductivity", self.oil_conductivity, 0.01, 1.0);
+        c.range("thermal.radiator_fin_conductivity", self.radiator_fin_conductivity, 1.0, 500.0);
+        c.range("thermal.oil_volume", self.oil_volume, 1e-5, 5e-2);
+        c.range("thermal.coolant_volume", self.coolant_volume, 1e-5, 0.1);
+        c.range("thermal.coolant_density", self.coolant_density, 500.0, 2000.0);
+        c.range("thermal.coolant_flow", self.coolant_flow, 0.0, 1000e-3 / 60.0);
+        c.range("thermal.radiator_frontal_area", self.radiator_frontal_area, 1e-3, 5.0);
+        c.range("thermal.air_speed", self.air_speed, 0.0, 100.0);
+        c.range("thermal.oil_to_coolant", self.oil_to_coolant, 0.0, 1e4);
+        c.range("thermal.crankcase_to_ambient", self.crankcase_to_ambient, 0.0, 1e4);
+        c.range("thermal.block_to_ambient", self.block_to_ambient, 0.0, 1e4);
         c.range_plain("thermal.head_area_ratio", self.head_area_ratio, 0.5, 5.0, "");
         c.range_plain("thermal.radiator_area_density", self.radiator_area_density, 10.0, 10_000.0, "m2/m3");
         for (p, v) in [
