@@ -60,9 +60,19 @@ pub fn config_distortion(cfg: &Config) -> Result<BoreDistortion, ConfigError> {
     Ok(BoreDistortion::Orders(cfg.liner.bore_distortion.iter().map(|o| Order { order: o.order as usize, amplitude_m: o.amplitude.si, phase_rad: o.phase.si }).collect()))
 }
 
-/// Whether the configuration has a bore distortion at all.
+/// Whether the configuration has a bore distortion at all (cold or thermal).
 pub fn has_distortion(cfg: &Config) -> bool {
-    cfg.liner.bore_distortion_file.is_some() || cfg.liner.bore_distortion.iter().any(|o| o.amplitude.si > 0.0 && o.order >= 1)
+    cfg.liner.bore_distortion_file.is_some()
+        || cfg.liner.bore_distortion.iter().any(|o| o.amplitude.si > 0.0 && o.order >= 1)
+        || cfg.liner.thermal_distortion.iter().any(|o| o.amplitude_um_per_k != 0.0)
+}
+
+/// The thermal part of the bore distortion with the bore's mean temperature at `bore_k`:
+/// `liner.thermal_distortion` scaled by the rise above the assembly temperature (an order
+/// whose amplitude comes out negative is the same order turned by half its period).
+pub fn thermal_distortion_orders(cfg: &Config, bore_k: f64) -> Vec<Order> {
+    let rise = bore_k - ASSEMBLY_K;
+    cfg.liner.thermal_distortion.iter().map(|o| Order { order: o.order as usize, amplitude_m: o.amplitude_um_per_k * 1e-6 * rise, phase_rad: o.phase.si }).collect()
 }
 
 /// The in-plane section of ring `r` as the ring crate's beams take it: rectangular, with the
@@ -89,6 +99,16 @@ pub fn conform_input(cfg: &Config, k: usize, state: TemperatureState, temps: &Pa
         (Some(f), _) => RingForce::TangentialForce { newton: f.si },
         (None, Some(m)) => RingForce::FreeGap { metre: m.si },
         (None, None) => RingForce::TangentialForce { newton: ringpack::tangential_force(cfg, r)? },
+    };
+    // hot, the bore carries its thermal distortion too (the open ring takes it through
+    // `HotState::thermal_distortion`)
+    let distortion = match state {
+        TemperatureState::Hot if !cfg.liner.thermal_distortion.is_empty() => {
+            let mut orders = distortion.decompose();
+            orders.extend(thermal_distortion_orders(cfg, temps.liner_mean_k()));
+            BoreDistortion::Orders(orders)
+        }
+        _ => distortion,
     };
     let mut inp = ConformInput::new(section, force, r.end_gap.si, distortion);
     inp.state = state;

@@ -43,7 +43,7 @@ pub fn open_ring_input(cfg: &Config, k: usize, temps: Option<&PackTemperatures>,
             bore_rise_k: bore_k - ASSEMBLY_K,
             alpha_ring_per_k: mat.thermal_expansion.mean_alpha_k(ASSEMBLY_K, ring_k),
             alpha_bore_per_k: bore_mat.thermal_expansion.mean_alpha_k(ASSEMBLY_K, bore_k),
-            thermal_distortion: Vec::new(),
+            thermal_distortion: crate::conformability::thermal_distortion_orders(cfg, bore_k),
         });
     }
     Ok(inp)

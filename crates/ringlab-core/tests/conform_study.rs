@@ -246,3 +246,35 @@ fn the_whole_study_reports_the_temperatures_it_solved_at() {
         assert!((s.bore_temperature_c - bore_c).abs() < 1e-9, "{name}: bore {} vs {bore_c}", s.bore_temperature_c);
     }
 }
+
+#[test]
+fn the_thermal_distortion_follows_the_bore_temperature() {
+    use ringlab_core::params::ThermalDistortionOrder;
+    use ringlab_common::Qty;
+    use ringlab_core::study::conform::ConformStudy;
+    use ringlab_core::study::Study;
+    // 0.05 µm/K of order 4 alone, against the same order configured directly at the hot
+    // state's amplitude: the hot solves agree; cold there is no thermal part at all
+    let mut thermal = with_orders(preset(), &[]);
+    thermal.liner.thermal_distortion = vec![ThermalDistortionOrder { order: 4, amplitude_um_per_k: 0.05, phase: Qty::from_unit(10.0, "deg") }];
+    thermal.validate().unwrap();
+    let t = PackTemperatures::from_config(&thermal);
+    let direct = with_orders(preset(), &[(4, 0.05 * (t.liner_mean_k() - 293.15), 10.0)]);
+    let hot = ConformOptions { state: TemperatureState::Hot, temperatures: TemperatureSource::Configured, ..Default::default() };
+    let study = ConformStudy;
+    let (a, b) = (study.run(&thermal, &hot).unwrap(), study.run(&direct, &hot).unwrap());
+    let (sa, sb) = (study.summary(&thermal, &hot, &a), study.summary(&direct, &hot, &b));
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-12);
+    assert!(sa.conform.max_light_gap_um > 0.0 && close(sa.conform.max_light_gap_um, sb.conform.max_light_gap_um), "{} vs {}", sa.conform.max_light_gap_um, sb.conform.max_light_gap_um);
+    assert!(close(sa.open.open_light_gap_leak_area_mm2, sb.open.open_light_gap_leak_area_mm2), "{} vs {}", sa.open.open_light_gap_leak_area_mm2, sb.open.open_light_gap_leak_area_mm2);
+    // the cycle models see it too (hot at their temperatures)
+    assert!(close(light_gap_leak_area(&thermal, TOP, &t).unwrap(), light_gap_leak_area(&direct, TOP, &t).unwrap()));
+    // cold: the round bore
+    let cold = run_conform_study(&thermal, &ConformOptions::default()).unwrap().summary;
+    assert_eq!(cold.max_light_gap_um, run_conform_study(&with_orders(preset(), &[]), &ConformOptions::default()).unwrap().summary.max_light_gap_um);
+    // out of range is refused with the key
+    let mut bad = thermal.clone();
+    bad.liner.thermal_distortion[0].amplitude_um_per_k = 5.0;
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("liner.thermal_distortion[0].amplitude_um_per_k"), "{e}");
+}

@@ -31,6 +31,23 @@ pub struct Liner {
     /// `angle_deg,deviation_um`), relative to the configuration file's folder.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bore_distortion_file: Option<String>,
+    /// The thermal part of the bore distortion per kelvin of mean liner temperature above the
+    /// assembly temperature (a thermoelastic FE or a hot/cold measurement of the same
+    /// engine divided by its temperature rise): added to `bore_distortion` in every hot
+    /// state, scaled by that state's liner temperature (docs/conform.md, "Hot state").
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub thermal_distortion: Vec<ThermalDistortionOrder>,
+}
+
+/// One Fourier order of the thermal bore distortion: a ΔT cos(n(φ − φ_n)), a in µm per K.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThermalDistortionOrder {
+    pub order: u32,
+    /// µm of radial deviation per kelvin of mean liner temperature above 20 °C.
+    pub amplitude_um_per_k: f64,
+    #[serde(default)]
+    pub phase: Qty<dim::Angle>,
 }
 
 /// One Fourier order of the bore's radial deviation: A cos(n(φ − φ_n)).
@@ -53,6 +70,12 @@ impl Validate for Liner {
             c.range_plain(&format!("liner.bore_distortion[{i}].order"), f64::from(o.order), 0.0, 64.0, "");
             c.range(&format!("liner.bore_distortion[{i}].amplitude"), o.amplitude, 0.0, 1e-3);
             c.range(&format!("liner.bore_distortion[{i}].phase"), o.phase, -2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI);
+        }
+        for (i, o) in self.thermal_distortion.iter().enumerate() {
+            c.range_plain(&format!("liner.thermal_distortion[{i}].order"), f64::from(o.order), 1.0, 64.0, "");
+            // 1 µm/K over a 300 K rise is 0.3 mm: beyond any bore that still seals
+            c.range_plain(&format!("liner.thermal_distortion[{i}].amplitude_um_per_k"), o.amplitude_um_per_k, -1.0, 1.0, "um/K");
+            c.range(&format!("liner.thermal_distortion[{i}].phase"), o.phase, -2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI);
         }
     }
 }

@@ -81,12 +81,18 @@ pub fn study_input(cfg: &Config, opts: &ConformOptions) -> Result<ConformInput, 
     study_input_at(cfg, opts, &study_temperatures(cfg, opts)?)
 }
 
-fn study_input_at(cfg: &Config, opts: &ConformOptions, temps: &PackTemperatures) -> Result<ConformInput, StudyError> {
-    let k = ring_index(cfg, &opts.ring)?;
-    let (distortion, notes) = match &opts.distortion_csv {
+/// The bore distortion of the study (the CSV given, else the configuration's) without its
+/// thermal part, and the reader's notes.
+fn study_distortion(cfg: &Config, opts: &ConformOptions) -> Result<(BoreDistortion, Vec<String>), StudyError> {
+    Ok(match &opts.distortion_csv {
         Some((text, path)) => parse_distortion_csv(text, path).map_err(|source| StudyError::Conform { ring: opts.ring.clone(), source })?,
         None => (config_distortion(cfg)?, Vec::new()),
-    };
+    })
+}
+
+fn study_input_at(cfg: &Config, opts: &ConformOptions, temps: &PackTemperatures) -> Result<ConformInput, StudyError> {
+    let k = ring_index(cfg, &opts.ring)?;
+    let (distortion, notes) = study_distortion(cfg, opts)?;
     let mut inp = conform_input(cfg, k, opts.state, temps, distortion)?;
     inp.variant = opts.variant;
     inp.notes = notes;
@@ -154,7 +160,9 @@ pub fn run_conform_both(cfg: &Config, opts: &ConformOptions) -> Result<ConformOu
     let mut closed_inp = study_input_at(cfg, &opts, &temps)?;
     let hot = (opts.state == TemperatureState::Hot).then_some(&temps);
     let given = GasLoads { p_back: GasPressure::Uniform(opts.p_back_pa.unwrap_or(0.0)), p_face: GasPressure::Uniform(0.0) };
-    let mut open_inp = open_ring_input(cfg, k, hot, closed_inp.distortion.clone(), given)?;
+    // the closed ring's distortion holds the thermal part when hot; the open ring adds it
+    // itself (`HotState::thermal_distortion`)
+    let mut open_inp = open_ring_input(cfg, k, hot, study_distortion(cfg, &opts)?.0, given)?;
     let cycle = match opts.cycle_gas {
         CycleGas::Given => None,
         CycleGas::CrankDeg(a) => Some(cycle_gas(cfg, k, Some(a), &open_inp, &temps)?),
