@@ -18,7 +18,7 @@ use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 use std::sync::Mutex;
 
-use crate::output::{write_atomic, OutputError};
+use crate::atomic::{write_atomic, OutputError};
 
 /// Name of the lock file.
 pub const LOCK_FILE: &str = ".ringlab-lock";

@@ -2,6 +2,7 @@
 //! of model variants chosen by name, and writing results (atomic files, output folders, CSV
 //! tables, the output-folder contract of the command line), and reading the files a user names with a size limit.
 
+pub mod atomic;
 pub mod folder;
 pub mod input;
 pub mod output;
