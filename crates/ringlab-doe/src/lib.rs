@@ -8,6 +8,7 @@
 //! in `ringlab-cli` read the study files and write the study folders.
 
 pub mod anova_groups;
+pub mod calibrate;
 pub mod data;
 pub mod design;
 pub mod desirability;
