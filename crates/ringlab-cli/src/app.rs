@@ -22,6 +22,8 @@ pub struct Cli {
 pub enum Command {
     /// The main job: simulate the running-in schedule on the engine (default: ktm520)
     Run(commands::run::RunArgs),
+    /// Fit configuration coefficients to a dynamometer log, with standard errors and a hold-out prediction
+    Calibrate(crate::calibrate::CalibrateArgs),
     /// One engine cycle at one operating point: kinematics, cylinder gas, forces
     Cycle(commands::cycle::CycleArgs),
     /// One compression ring in the (distorted) bore: mechanics, hot gap, conformability, light gaps
@@ -54,6 +56,7 @@ pub enum Command {
 pub fn dispatch(command: &Command) -> Result<(), CliError> {
     match command {
         Command::Run(a) => commands::run::run(a),
+        Command::Calibrate(a) => crate::calibrate::run(a),
         Command::Cycle(a) => commands::cycle::run(a),
         Command::Conform(a) => commands::conform::run(a),
         Command::Chamfer(a) => commands::chamfer::run(a),

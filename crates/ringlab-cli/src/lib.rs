@@ -15,6 +15,7 @@
 //! - [`out_folder`]: the numbered default output folder of a study.
 
 pub mod app;
+pub mod calibrate;
 pub mod commands;
 pub mod doe;
 pub mod error;
