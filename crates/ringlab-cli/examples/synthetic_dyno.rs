@@ -14,20 +14,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let set: Vec<String> = COARSE.iter().map(|s| s.to_string()).collect();
     let base = base_config(&InputArgs { preset: None, config: None }, &set)?;
     let schedule = ringlab_cli::commands::run::load_schedule(root.join("examples/short_schedule.toml").to_str().ok_or("path")?)?;
-    // the "true" engine: combustion efficiency 0.88 (the preset says 0.92), the uncoated
-    // ring's boundary friction coefficient 0.12 (the preset says 0.17)
-    let logs = [
-        ("uncoated", "builds.omega.rings.top.surface.boundary_coefficient", 0.12, 11u64),
-        ("coated", "rings.top.surface.boundary_coefficient", 0.08, 12u64),
-    ];
-    for (name, friction_key, friction, seed) in logs {
-        let k = vec![keys::parse_fit("charge.combustion_efficiency:0.5:1", &base)?, keys::parse_fit(&format!("{friction_key}:0.01:0.5"), &base)?];
+    // the "true" engine, the same for both builds: combustion efficiency 0.88 (the preset
+    // says 0.92) and the constant term of the rest of the engine's friction 0.35 bar (the
+    // default is 0.25 bar)
+    let (friction_key, friction) = ("engine_friction.a", 0.35);
+    for (name, seed) in [("uncoated", 11u64), ("coated", 12u64)] {
+        let k = vec![keys::parse_fit("charge.combustion_efficiency:0.5:1", &base)?, keys::parse_fit(&format!("{friction_key}:0.05:1"), &base)?];
         let model = RunModel { base: base.clone(), keys: k, schedule: schedule.clone(), variant: variant("--variant", name, &base)?, wanted: RunModel::all_steps(schedule.steps.len()) };
         let scatter = synthetic::Scatter { samples_per_step: 12, every_s: 10.0, torque_sd: 0.8, coolant_sd: 0.4, seed };
         let header = vec![
             format!("SYNTHETIC dynamometer log of the {name} build on examples/short_schedule.toml, made by ringlab itself"),
             format!("(crates/ringlab-cli/examples/synthetic_dyno.rs) at the coarse resolution {}", COARSE.join(" ")),
-            format!("with charge.combustion_efficiency = 0.88 and {friction_key} = {friction};"),
+            format!("with charge.combustion_efficiency = 0.88 and {friction_key} = {friction} bar;"),
             format!("independent normal scatter per sample: torque 0.8 Nm, coolant 0.4 K; seed {seed}. Not a measurement."),
         ];
         let text = synthetic::dyno_log(&model, &[0.88, friction], &scatter, &header)?;

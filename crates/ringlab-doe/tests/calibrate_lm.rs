@@ -19,7 +19,7 @@ fn linear_least_squares_gives_the_exact_answer_and_covariance() {
     let s = [0.1, 0.2, 0.1, 0.3, 0.2, 0.1];
     let obs: Vec<Observation> = (0..6).map(|i| Observation { name: format!("y{i}"), value: y[i], sigma: s[i] }).collect();
     let model = ParallelFn(|p: &[f64]| Ok(t.iter().map(|ti| p[0] + p[1] * ti).collect()));
-    let opts = FitOptions { sigma_scale: SigmaScale::Absolute, rel_step: 1e-6, ..FitOptions::default() };
+    let opts = FitOptions { sigma_scale: SigmaScale::Absolute, rel_step: 1e-6, chi2_tol: 0.0, ..FitOptions::default() };
     let r = fit(&model, &[par("a", 0.0, -100.0, 100.0), par("b", 0.0, -100.0, 100.0)], &obs, &opts, &quiet).unwrap();
     let (mut sw, mut st, mut stt, mut sy, mut sty) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for i in 0..6 {
@@ -52,7 +52,7 @@ fn rosenbrock_residuals_reach_the_minimum() {
     // r = (10 (y - x²), 1 - x): the minimum is (1, 1) with χ² = 0
     let model = ParallelFn(|p: &[f64]| Ok(vec![10.0 * (p[1] - p[0] * p[0]), 1.0 - p[0]]));
     let obs = vec![Observation { name: "r1".into(), value: 0.0, sigma: 1.0 }, Observation { name: "r2".into(), value: 0.0, sigma: 1.0 }];
-    let opts = FitOptions { max_iterations: 200, ftol: 1e-14, xtol: 1e-12, rel_step: 1e-7, ..FitOptions::default() };
+    let opts = FitOptions { max_iterations: 200, ftol: 1e-14, chi2_tol: 0.0, xtol: 1e-12, rel_step: 1e-7, ..FitOptions::default() };
     let r = fit(&model, &[par("x", -1.2, -5.0, 5.0), par("y", 1.0, -5.0, 5.0)], &obs, &opts, &quiet).unwrap();
     assert!((r.x[0] - 1.0).abs() < 1e-4 && (r.x[1] - 1.0).abs() < 1e-4, "{:?} after {} iterations ({:?})", r.x, r.iterations, r.stop);
 }

@@ -100,10 +100,10 @@ pub fn write_all(out: &OutputDir, ctx: &Context, fit: &FitResult, pred: Option<&
         plot(out, &stem, &format!("Calibrated {}: measured and fitted per step", if ch == Channel::Torque { "brake torque" } else { "coolant temperature" }), ch, &rows, "fitted", "Fitted step means with the +-2 sigma prediction band of a step mean (parameter covariance propagated through the Jacobian, plus the scatter the fit assumes for one step mean); points: the measured step means.", png)?;
     }
     if let Some(p) = pred {
-        let mut t = Table::new(["step", "channel", "predicted", "band_sd", "measured", "sigma", "error", "inside_2_sigma"]);
+        let mut t = Table::new(["step", "channel", "predicted", "band_sd", "measured", "sigma", "error", "total_sd", "z"]);
         for r in &p.rows {
-            let inside = r.error.map(|e| Cell::from(e.abs() <= 2.0 * r.band_sd)).unwrap_or(Cell::from(f64::NAN));
-            t.push(vec![r.step.into(), r.channel.name().into(), r.predicted.into(), r.band_sd.into(), r.measured.unwrap_or(f64::NAN).into(), r.sigma.unwrap_or(f64::NAN).into(), r.error.unwrap_or(f64::NAN).into(), inside]);
+            let z = r.error.map_or(f64::NAN, |e| e / r.total_sd());
+            t.push(vec![r.step.into(), r.channel.name().into(), r.predicted.into(), r.band_sd.into(), r.measured.unwrap_or(f64::NAN).into(), r.sigma.unwrap_or(f64::NAN).into(), r.error.unwrap_or(f64::NAN).into(), r.total_sd().into(), z.into()]);
         }
         out.write_table("prediction.csv", &t)?;
         for ch in [Channel::Torque, Channel::Coolant] {
@@ -146,8 +146,8 @@ pub fn write_all(out: &OutputDir, ctx: &Context, fit: &FitResult, pred: Option<&
         let mut m = serde_json::Map::new();
         m.insert("variant".into(), json!(p.variant));
         for ch in [Channel::Torque, Channel::Coolant] {
-            if let Some((rms, inside, n)) = p.scores(ch) {
-                m.insert(ch.name().into(), json!({"rms_error": rms, "share_inside_2_sigma": inside, "steps": n}));
+            if let Some(sc) = p.scores(ch) {
+                m.insert(ch.name().into(), json!(sc));
             }
         }
         s["prediction"] = Value::Object(m);
@@ -179,8 +179,17 @@ pub fn text(ctx: &Context, fit: &FitResult, pred: Option<&Prediction>) -> String
     }
     if let Some(p) = pred {
         for ch in [Channel::Torque, Channel::Coolant] {
-            if let Some((rms, inside, n)) = p.scores(ch) {
-                s.push_str(&format!("prediction of `{}`: {} RMS error {:.3} {} over {n} steps, {:.0} % inside the +-2 sigma band\n", p.variant, ch.name(), rms, ch.unit(), inside * 100.0));
+            if let Some(sc) = p.scores(ch) {
+                s.push_str(&format!(
+                    "prediction of `{}`: {} RMS error {:.3} {} over {} steps; inside +-2 sigma: {:.0} % of the parameter band, {:.0} % with the measured scatter added\n",
+                    p.variant,
+                    ch.name(),
+                    sc.rms_error,
+                    ch.unit(),
+                    sc.steps,
+                    sc.share_inside_band * 100.0,
+                    sc.share_inside_total * 100.0
+                ));
             }
         }
     }

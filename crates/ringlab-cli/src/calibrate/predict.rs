@@ -21,6 +21,21 @@ pub struct PredRow {
     pub error: Option<f64>,
 }
 
+impl PredRow {
+    /// √(band² + σ²): the spread of predicted − measured.
+    pub fn total_sd(&self) -> f64 {
+        (self.band_sd.powi(2) + self.sigma.unwrap_or(0.0).powi(2)).sqrt()
+    }
+}
+
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct Scores {
+    pub rms_error: f64,
+    pub share_inside_band: f64,
+    pub share_inside_total: f64,
+    pub steps: usize,
+}
+
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct Prediction {
     pub variant: String,
@@ -28,15 +43,20 @@ pub struct Prediction {
 }
 
 impl Prediction {
-    /// RMS error and the share of measured values inside the ±2σ band, per channel.
-    pub fn scores(&self, ch: Channel) -> Option<(f64, f64, usize)> {
-        let e: Vec<(f64, f64)> = self.rows.iter().filter(|r| r.channel == ch).filter_map(|r| r.error.map(|e| (e, r.band_sd))).collect();
+    /// Per channel: RMS error, the share of measured step means inside the ±2σ band of the
+    /// parameters, the share inside ±2 of the total σ (band and the measured mean's σ
+    /// together: what an error should be compared with), and the count.
+    pub fn scores(&self, ch: Channel) -> Option<Scores> {
+        let e: Vec<&PredRow> = self.rows.iter().filter(|r| r.channel == ch && r.error.is_some()).collect();
         if e.is_empty() {
             return None;
         }
-        let rms = (e.iter().map(|(x, _)| x * x).sum::<f64>() / e.len() as f64).sqrt();
-        let inside = e.iter().filter(|(x, sd)| x.abs() <= 2.0 * sd).count() as f64 / e.len() as f64;
-        Some((rms, inside, e.len()))
+        let n = e.len() as f64;
+        let err = |r: &PredRow| r.error.unwrap_or(f64::NAN);
+        let rms = (e.iter().map(|r| err(r).powi(2)).sum::<f64>() / n).sqrt();
+        let in_band = e.iter().filter(|r| err(r).abs() <= 2.0 * r.band_sd).count() as f64 / n;
+        let in_total = e.iter().filter(|r| err(r).abs() <= 2.0 * r.total_sd()).count() as f64 / n;
+        Some(Scores { rms_error: rms, share_inside_band: in_band, share_inside_total: in_total, steps: e.len() })
     }
 }
 

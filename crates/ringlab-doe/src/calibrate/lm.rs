@@ -34,6 +34,10 @@ pub struct FitOptions {
     pub max_iterations: usize,
     /// Stop when χ² falls by less than this fraction in an iteration.
     pub ftol: f64,
+    /// Stop when χ² falls by less than this in an iteration: a change of χ² well below 1 moves
+    /// the parameters by a small part of their standard errors, and below it a simulator's
+    /// numerical roughness (grids, adaptive steps) makes the steps creep.
+    pub chi2_tol: f64,
     /// Stop when no parameter moves by more than this fraction of its step scale.
     pub xtol: f64,
     /// Finite-difference step relative to the parameter's size ([`fd::step`]).
@@ -44,7 +48,7 @@ pub struct FitOptions {
 
 impl Default for FitOptions {
     fn default() -> Self {
-        FitOptions { max_iterations: 30, ftol: 1e-6, xtol: 1e-6, rel_step: 1e-3, lambda0: 1e-2, sigma_scale: SigmaScale::Residual }
+        FitOptions { max_iterations: 30, ftol: 1e-6, chi2_tol: 0.01, xtol: 1e-6, rel_step: 1e-3, lambda0: 1e-2, sigma_scale: SigmaScale::Residual }
     }
 }
 
@@ -52,7 +56,7 @@ impl Default for FitOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Stop {
-    /// χ² fell by less than `ftol` (relative) in the last iteration.
+    /// χ² fell by less than `ftol` (relative) or `chi2_tol` in the last iteration.
     ChiSquare,
     /// The last step moved no parameter by more than `xtol` of its scale.
     Step,
@@ -219,12 +223,13 @@ pub fn fit(model: &dyn Model, params: &[Parameter], obs: &[Observation], opts: &
             break;
         };
         let moved = (0..p).map(|k| (xn[k] - x[k]).abs() / scale[k]).fold(0.0, f64::max);
-        let fell = (chi2 - cn) / chi2.max(f64::MIN_POSITIVE);
+        let fell_abs = chi2 - cn;
+        let fell = fell_abs / chi2.max(f64::MIN_POSITIVE);
         x = xn;
         f = fnew;
         chi2 = cn;
         progress(&Iteration { iteration: iterations, chi2, lambda, x: x.clone(), evaluations: count });
-        if fell < opts.ftol {
+        if fell < opts.ftol || fell_abs < opts.chi2_tol {
             stop = Stop::ChiSquare;
             break;
         }
