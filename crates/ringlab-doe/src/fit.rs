@@ -34,6 +34,10 @@ pub struct Anova {
     pub residual: AnovaRow,
     pub lack_of_fit: Option<AnovaRow>,
     pub pure_error: Option<AnovaRow>,
+    /// The replicates agree to rounding (a deterministic simulator repeats itself): pure
+    /// error is zero, so the lack-of-fit F has no denominator and is left out (`f`, `p` of
+    /// `lack_of_fit` are `None`) instead of being a ratio of rounding noise.
+    pub pure_error_zero: bool,
     pub total: AnovaRow,
 }
 
@@ -193,12 +197,13 @@ pub fn fit(model: &Model, x: &[Vec<f64>], y: &[f64]) -> Result<Fit, FitError> {
         None
     };
 
-    let (lack_of_fit, pure_error) = lack_of_fit(x, y, &fitted, p);
+    let (lack_of_fit, pure_error, pure_error_zero) = lack_of_fit(x, y, &fitted, p);
     let anova = Anova {
         regression: row(df_reg, ss_reg, ms_res, df_res),
         residual: row(df_res, ss_res, None, 0),
         lack_of_fit,
         pure_error,
+        pure_error_zero,
         total: row(n - 1, ss_tot, None, 0),
     };
     Ok(Fit {
@@ -221,7 +226,8 @@ pub fn fit(model: &Model, x: &[Vec<f64>], y: &[f64]) -> Result<Fit, FitError> {
 /// settings g) and lack of fit Σ n_g (ȳ_g − ŷ_g)² (group means against the model). Both are
 /// summed directly, so SS_lof + SS_pe = SS_res is a check, not a definition. Settings are
 /// compared at 12 significant digits, so values that went through a CSV file still group.
-fn lack_of_fit(x: &[Vec<f64>], y: &[f64], fitted: &[f64], p: usize) -> (Option<AnovaRow>, Option<AnovaRow>) {
+/// The third value says that pure error is zero to rounding (docs/doe.md, "Lack of fit").
+fn lack_of_fit(x: &[Vec<f64>], y: &[f64], fitted: &[f64], p: usize) -> (Option<AnovaRow>, Option<AnovaRow>, bool) {
     let n = y.len();
     let key = |row: &Vec<f64>| -> Vec<i64> {
         row.iter()
@@ -255,9 +261,18 @@ fn lack_of_fit(x: &[Vec<f64>], y: &[f64], fitted: &[f64], p: usize) -> (Option<A
     }
     let df_pe = n - groups;
     if df_pe == 0 || groups <= p {
-        return (None, None);
+        return (None, None, false);
     }
     let df_lof = groups - p;
     let ms_pe = ss_pe / df_pe as f64;
-    (Some(row(df_lof, ss_lof, Some(ms_pe), df_pe)), Some(row(df_pe, ss_pe, None, 0)))
+    // Replicates that differ by no more than the ~10 significant digits a response keeps
+    // through a CSV file have no scatter to test against: the F ratio would be lack of fit
+    // over rounding noise (1e30 and p = 0), which says nothing.
+    let scale = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if ms_pe.sqrt() <= 1e-9 * scale {
+        let ms_lof = ss_lof / df_lof as f64;
+        let lof = AnovaRow { df: df_lof, ss: ss_lof, ms: Some(ms_lof), f: None, p: None };
+        return (Some(lof), Some(AnovaRow { df: df_pe, ss: ss_pe, ms: Some(ms_pe), f: None, p: None }), true);
+    }
+    (Some(row(df_lof, ss_lof, Some(ms_pe), df_pe)), Some(row(df_pe, ss_pe, None, 0)), false)
 }

@@ -57,6 +57,8 @@ pub struct AnovaTable {
     pub lack_of_fit: Option<AnovaSummary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pure_error: Option<AnovaSummary>,
+    /// The replicated runs gave identical responses: no lack-of-fit test (docs/doe.md).
+    pub pure_error_zero: bool,
     pub total: AnovaSummary,
 }
 
@@ -144,6 +146,7 @@ pub fn fit_summary(response: &str, fit: &Fit, sel: &Selection, coded: bool, stat
             residual: (&a.residual).into(),
             lack_of_fit: a.lack_of_fit.as_ref().map(Into::into),
             pure_error: a.pure_error.as_ref().map(Into::into),
+            pure_error_zero: a.pure_error_zero,
             total: (&a.total).into(),
         },
         anova_terms: groups.iter().map(|(n, r)| (n.clone(), r.into())).collect(),

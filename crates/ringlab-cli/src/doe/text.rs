@@ -56,9 +56,11 @@ pub fn fit_report(
     if !sel.skipped.is_empty() {
         let _ = writeln!(s, "({} rows left out: failed runs or empty cells)", sel.skipped.len());
     }
-    let _ = writeln!(s, "\n  {:<20} {:>14} {:>12} {:>10} {:>10}", "term", "coef", "se", "t", "p");
-    for c in &fit.coefficients {
-        let _ = writeln!(s, "  {:<20} {:>14} {:>12} {:>10} {:>10}", c.term, f(c.coef), o(c.se), o(c.t), o(c.p));
+    let natural = units == "natural";
+    let _ = writeln!(s, "\n  {:<20} {:>14} {:>12} {:>10} {:>10}  {}", "term", "coef", "se", "t", "p", if natural { "unit" } else { "" });
+    for (c, t) in fit.coefficients.iter().zip(&fit.model.terms) {
+        let unit = if natural { term_unit(*t, response, sel).unwrap_or_default() } else { String::new() };
+        let _ = writeln!(s, "  {:<20} {:>14} {:>12} {:>10} {:>10}  {unit}", c.term, f(c.coef), o(c.se), o(c.t), o(c.p));
     }
     let _ = writeln!(s, "\n  S = {}   R² = {}   R²(adj) = {}   R²(pred) = {}", o(fit.s), f(fit.r2), o(fit.r2_adj), o(fit.r2_pred));
     let _ = writeln!(s, "\nanalysis of variance\n  {:<14} {:>4} {:>14} {:>14} {:>10} {:>10}", "source", "df", "ss", "ms", "f", "p");
@@ -75,6 +77,12 @@ pub fn fit_report(
         anova_line(&mut s, "  pure error", p);
     }
     anova_line(&mut s, "total", &a.total);
+    if a.pure_error_zero {
+        let _ = writeln!(
+            s,
+            "note: the replicated runs gave identical responses (pure error = 0, as a deterministic simulator does):\n      there is no lack-of-fit test; the whole residual is lack of fit, so S, the standard errors and the\n      p-values measure how far the model is from the simulator, not measurement noise"
+        );
+    }
     if let Some(sp) = sp {
         let _ = write!(s, "\nstationary point: {}", sp.kind.name());
         if let Some(p) = &sp.point {
@@ -83,8 +91,53 @@ pub fn fit_report(
         }
         let ev: Vec<String> = sp.eigenvalues.iter().map(|v| f(*v)).collect();
         let _ = writeln!(s, " (eigenvalues {})", ev.join(", "));
+        if ringlab_doe::summary::inside_box(sel, !natural, sp) == Some(false) {
+            let ranges: Vec<String> = sel
+                .factors
+                .iter()
+                .map(|fd| {
+                    let v = if natural { &fd.natural } else { &fd.coded };
+                    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+                    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                    format!("{} {} … {}", fd.name, f(lo), f(hi))
+                })
+                .collect();
+            let _ = writeln!(s, "warning: the stationary point lies outside the design region ({}): an extrapolation of the surface, not a {} the runs support", ranges.join(", "), sp.kind.name());
+        }
     }
     s
+}
+
+/// The unit of a column named with its unit suffix (`torque_mean_Nm`, `blowby_L_per_min`),
+/// when the suffix is a unit ringlab knows.
+fn response_unit(name: &str) -> Option<String> {
+    let parts: Vec<&str> = name.split('_').collect();
+    // `L_per_min` → `L/min`: try the last three, then the last segment
+    if parts.len() >= 4 && parts[parts.len() - 2] == "per" {
+        let u = format!("{}/{}", parts[parts.len() - 3], parts[parts.len() - 1]);
+        if ringlab_doe::study::factor::dim_of_unit(&u).is_some() {
+            return Some(u);
+        }
+    }
+    let last = *parts.last()?;
+    (parts.len() > 1 && ringlab_doe::study::factor::dim_of_unit(last).is_some()).then(|| last.to_string())
+}
+
+/// The unit of a natural-unit coefficient: the response's unit over the units of the term's
+/// factors; `None` where a unit is not known.
+fn term_unit(t: ringlab_doe::model::Term, response: &str, sel: &Selection) -> Option<String> {
+    use ringlab_doe::model::Term;
+    let y = response_unit(response)?;
+    // the study's unit of the factor, else the unit its column name ends with
+    let u = |i: usize| sel.factors.get(i).and_then(|fd| if fd.unit.is_empty() { response_unit(&fd.name) } else { Some(fd.unit.clone()) });
+    let wrap = |u: String| if u.contains(['/', ' ', '*']) { format!("({u})") } else { u };
+    let below = match t {
+        Term::Intercept => return Some(y),
+        Term::Linear(i) => wrap(u(i)?),
+        Term::Square(i) => format!("{}^2", wrap(u(i)?)),
+        Term::Product(i, j) => format!("({}*{})", wrap(u(i)?), wrap(u(j)?)),
+    };
+    Some(format!("{y}/{below}"))
 }
 
 pub fn optimum_report(sel: &Selection, goals: &[Goal], opt: &Optimum) -> String {
