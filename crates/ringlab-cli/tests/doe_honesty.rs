@@ -5,13 +5,13 @@
 use assert_cmd::Command;
 
 /// A face-centred design over width 30…50 mm and speed 6000…8000 rpm with three identical
-/// centre runs; the response has its maximum at width 55.5 mm, outside the region, and a
-/// cubic term the quadratic model cannot follow (lack of fit).
+/// centre runs; the response has its maximum near width 55.5 mm, outside the region, and a
+/// width² × speed term the quadratic model cannot follow (lack of fit).
 fn runs_csv() -> String {
     let mut s = String::from("run,width_mm,speed_rpm,torque_Nm\n");
     let pts = [(30.0, 6000.0), (50.0, 6000.0), (30.0, 8000.0), (50.0, 8000.0), (30.0, 7000.0), (50.0, 7000.0), (40.0, 6000.0), (40.0, 8000.0), (40.0, 7000.0), (40.0, 7000.0), (40.0, 7000.0)];
     for (i, (w, n)) in pts.iter().enumerate() {
-        let y: f64 = 50.0 - 0.02 * (w - 55.5) * (w - 55.5) + 0.001 * n - 1e-7 * (n - 7000.0) * (n - 7000.0) + 1e-4 * (w - 40.0f64).powi(3);
+        let y: f64 = 50.0 - 0.02 * (w - 55.5) * (w - 55.5) + 0.001 * n - 1e-7 * (n - 7000.0) * (n - 7000.0) + 1e-5 * (w - 40.0f64).powi(2) * (n - 7000.0);
         s.push_str(&format!("{},{w},{n},{y:.10}\n", i + 1));
     }
     s
