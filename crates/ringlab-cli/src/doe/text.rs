@@ -157,3 +157,17 @@ pub fn optimum_report(sel: &Selection, goals: &[Goal], opt: &Optimum) -> String 
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::response_unit;
+
+    #[test]
+    fn units_from_column_suffixes() {
+        assert_eq!(response_unit("torque_mean_Nm").as_deref(), Some("Nm"));
+        assert_eq!(response_unit("blowby_L_per_min").as_deref(), Some("L/min"));
+        assert_eq!(response_unit("width_mm").as_deref(), Some("mm"));
+        assert_eq!(response_unit("rotation_periodic"), None);
+        assert_eq!(response_unit("mm"), None);
+    }
+}
