@@ -60,7 +60,9 @@ fn plot(out: &OutputDir, stem: &str, title: &str, ch: Channel, rows: &[(usize, O
         .series(Series::line_points(fitted_label, x.clone(), y.clone()))
         .series(Series::line("+2 sigma", x.clone(), rows.iter().map(|r| r.2 + 2.0 * r.3).collect()))
         .series(Series::line("-2 sigma", x.clone(), rows.iter().map(|r| r.2 - 2.0 * r.3).collect()))
-        .caption(caption);
+        .caption(caption)
+        // half a step of margin, so the first and last step means are not on the frame
+        .x_range(0.5, x.iter().copied().fold(1.0, f64::max) + 0.5);
     let m: Vec<(f64, f64)> = rows.iter().filter_map(|r| r.1.map(|v| (r.0 as f64, v))).collect();
     if !m.is_empty() {
         c = c.series(Series::points("measured", m.iter().map(|p| p.0).collect(), m.iter().map(|p| p.1).collect()));
