@@ -115,7 +115,7 @@ pub fn variant(flag: &str, name: &str, base: &toml::Value) -> Result<(String, ri
 fn store(out: &OutputDir, model: &RunModel) -> Result<DirStore, CliError> {
     let fp = model.fingerprint().map_err(CliError::msg)?;
     let dir = out.subdir("evaluations")?.subdir(&format!("{}-{fp:016x}", model.variant.0))?;
-    Ok(DirStore { dir: dir.path().to_path_buf() })
+    Ok(DirStore { dir })
 }
 
 pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
@@ -136,7 +136,7 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
         None => None,
     };
     let existing = if a.resume { Existing::Resume } else if a.flags.force { Existing::Overwrite } else { Existing::Refuse };
-    let out = OutputDir::prepare(crate::out_folder::resolve(a.out.as_deref(), "ringlab-calibrate", a.flags.force, a.resume), existing)?;
+    let out = OutputDir::claim(crate::out_folder::resolve(a.out.as_deref(), "ringlab-calibrate", a.flags.force, a.resume), existing)?;
 
     let model = RunModel { base: base.clone(), keys: keys.clone(), schedule: schedule.clone(), variant: fitted_variant, wanted: observations.iter().map(|o| (o.step, o.channel)).collect() };
     let dstore = store(&out, &model)?;
@@ -174,6 +174,7 @@ pub fn run(a: &CalibrateArgs) -> Result<(), CliError> {
     };
     let ctx = outputs::Context { args: a, keys: &keys, observations: &observations, base: &base, schedule: &schedule, variant: &model.variant.0 };
     let summary = outputs::write_all(&out, &ctx, &result, prediction.as_ref())?;
+    out.complete()?;
     if a.flags.json {
         crate::outln!("{}", serde_json::to_string_pretty(&summary)?)?;
     } else {

@@ -76,7 +76,8 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
 /// Evaluations as one JSON file each (`KEYHASH.json` holding the key and the outputs),
 /// written atomically as soon as they are done.
 pub struct DirStore {
-    pub dir: PathBuf,
+    /// Under the calibration folder's claim: the evaluations enter its manifest.
+    pub dir: ringlab_common::OutputDir,
 }
 
 #[derive(serde::Serialize, serde::Deserialize)]
@@ -86,14 +87,14 @@ struct Saved {
 }
 
 impl DirStore {
-    fn file(&self, key: &str) -> PathBuf {
-        self.dir.join(format!("{:016x}.json", fnv1a(key.as_bytes())))
+    fn name(key: &str) -> String {
+        format!("{:016x}.json", fnv1a(key.as_bytes()))
     }
 }
 
 impl EvalStore for DirStore {
     fn get(&self, key: &str) -> Option<Vec<f64>> {
-        let text = std::fs::read_to_string(self.file(key)).ok()?;
+        let text = std::fs::read_to_string(self.dir.path().join(Self::name(key))).ok()?;
         // a file of another key (a hash collision) or a damaged one is a miss
         let s: Saved = serde_json::from_str(&text).ok()?;
         (s.key == key).then_some(s.outputs)
@@ -104,6 +105,6 @@ impl EvalStore for DirStore {
             return Err(format!("the model gave a non-finite output {outputs:?}"));
         }
         let text = serde_json::to_string(&Saved { key: key.to_string(), outputs: outputs.to_vec() }).map_err(|e| e.to_string())?;
-        ringlab_common::output::write_atomic(&self.file(key), text.as_bytes()).map_err(|e| e.to_string())
+        self.dir.write_bytes(&Self::name(key), text.as_bytes()).map(|_| ()).map_err(|e| e.to_string())
     }
 }
