@@ -13,6 +13,7 @@ pub mod engine_output;
 pub mod error;
 pub mod face_layer;
 pub mod gaspack;
+pub mod intake;
 pub mod open_conform;
 pub mod params;
 pub mod presets;
