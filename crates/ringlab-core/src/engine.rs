@@ -3,6 +3,7 @@
 
 use crate::error::StudyError;
 use crate::cylinder::{self, ChargeInputs, CylinderCycle, CylinderError, CylinderGeometry, PressureInputs, PressureTrace, TrappedCharge, WiebeParams};
+use crate::intake::{self, Carburettor, EngineDemand, ManifoldState};
 use crate::kinematics::CrankTrain;
 use crate::params::{interp_table, Config, ConfigError};
 
@@ -14,25 +15,72 @@ pub fn cylinder_geometry(cfg: &Config) -> CylinderGeometry {
     CylinderGeometry { bore: cfg.engine.bore.si, crank: crank_train(cfg), compression_ratio: cfg.engine.compression_ratio }
 }
 
-pub fn charge_inputs(cfg: &Config) -> ChargeInputs {
+/// The carburettor of `[intake]`.
+pub fn carburettor(cfg: &Config) -> Carburettor {
+    let i = &cfg.intake;
+    Carburettor { bore: i.carburettor_bore.si, discharge_coefficient: i.discharge_coefficient, idle_area: i.idle_area.si }
+}
+
+/// The manifold pressure from the carburettor flow balanced against the engine's demand at
+/// the configured throttle and speed (docs/model/intake.md). The air's γ is that of
+/// [`cylinder::thermo::cp_air`] at the air-box temperature.
+pub fn manifold_state(cfg: &Config) -> ManifoldState {
+    let op = &cfg.operating;
+    let r = cfg.combustion.gas_constant.si;
+    let t = op.ambient_temperature.si;
+    let cp = cylinder::thermo::cp_air(t);
+    let demand = EngineDemand { displacement: cfg.engine.displacement_m3(), rpm: op.rpm, volumetric_efficiency: interp_table(&cfg.charge.volumetric_efficiency, op.rpm) };
+    intake::manifold_balance(&carburettor(cfg), op.throttle, &demand, op.ambient_pressure.si, t, r, cp / (cp - r))
+}
+
+/// The charge model's inputs, with the residual gas at `residual_temperature` (K).
+pub fn charge_inputs(cfg: &Config, residual_temperature: f64) -> ChargeInputs {
     let op = &cfg.operating;
     let ch = &cfg.charge;
     ChargeInputs {
         p_ambient: op.ambient_pressure.si,
         t_ambient: op.ambient_temperature.si,
         p_exhaust: op.exhaust_pressure.si,
-        manifold_ratio: interp_table(&ch.throttle_map, op.throttle),
+        manifold_ratio: manifold_state(cfg).ratio,
         volumetric_efficiency: interp_table(&ch.volumetric_efficiency, op.rpm),
         air_fuel_ratio: ch.air_fuel_ratio,
         lhv: ch.fuel_heating_value.si,
         combustion_efficiency: ch.combustion_efficiency,
-        residual_fraction: ch.residual_fraction,
         r_gas: cfg.combustion.gas_constant.si,
+        charge_heating: cfg.intake.charge_heating.si,
+        residual_temperature,
     }
 }
 
+/// The trapped charge, with the residual gas at the exhaust-stroke temperature of the Wiebe
+/// model's own cycle (docs/model/cylinder.md, "Residual gas"): a fixed point, since that
+/// temperature depends on the charge. The map T_r → T_r' is a weak contraction (a hotter
+/// residual means less of it and a hotter mixture, which nearly cancel in the exhaust
+/// state), so it settles to 0.1 K within a few passes; 30 passes bound it. The Wiebe model
+/// is used whatever `combustion.pressure_model` is, since the Otto cycle has no heat loss
+/// and a measured trace no exhaust temperature.
 pub fn trapped_charge(cfg: &Config) -> TrappedCharge {
-    cylinder::trapped_charge(&cylinder_geometry(cfg), &charge_inputs(cfg))
+    let geom = cylinder_geometry(cfg);
+    let burn = wiebe_params(cfg);
+    let r_gas = cfg.combustion.gas_constant.si;
+    let mut t_r = 1000.0;
+    let mut charge = cylinder::trapped_charge(&geom, &charge_inputs(cfg, t_r));
+    for _ in 0..30 {
+        let next = match cylinder::wiebe(&geom, &charge, &burn, r_gas, cfg.operating.rpm, grid_steps(cfg), None) {
+            Ok(c) => c.temperature[c.temperature.len() / 2 - 1],
+            Err(_) => return charge,
+        };
+        if !(next.is_finite() && next > 0.0) {
+            return charge;
+        }
+        let converged = (next - t_r).abs() < 0.1;
+        t_r = next;
+        charge = cylinder::trapped_charge(&geom, &charge_inputs(cfg, t_r));
+        if converged {
+            break;
+        }
+    }
+    charge
 }
 
 pub fn wiebe_params(cfg: &Config) -> WiebeParams {

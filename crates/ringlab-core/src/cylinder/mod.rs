@@ -11,6 +11,7 @@ mod model;
 mod otto;
 pub mod registry;
 mod result;
+pub mod thermo;
 mod trace;
 mod wiebe;
 

@@ -144,27 +144,21 @@ impl Validate for Operating {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Charge {
-    /// `[[throttle, p_manifold / p_ambient], ...]`, throttle 0–1, piecewise linear.
-    pub throttle_map: Vec<[f64; 2]>,
-    /// `[[rpm, volumetric efficiency], ...]` relative to manifold density.
+    /// `[[rpm, volumetric efficiency], ...]` relative to manifold density (the manifold
+    /// pressure comes from the carburettor, `[intake]`).
     pub volumetric_efficiency: Vec<[f64; 2]>,
     pub air_fuel_ratio: f64,
     pub fuel_heating_value: Qty<dim::SpecificEnergy>,
     /// Share of the fuel energy released by combustion (0–1).
     pub combustion_efficiency: f64,
-    /// Residual burned gas as a share of the trapped mass.
-    #[serde(default)]
-    pub residual_fraction: f64,
 }
 
 impl Validate for Charge {
     fn validate_into(&self, c: &mut Checker) {
-        c.table("charge.throttle_map", &self.throttle_map, "", 0.01, 3.0);
         c.table("charge.volumetric_efficiency", &self.volumetric_efficiency, "rpm", 0.05, 1.5);
         c.range_plain("charge.air_fuel_ratio", self.air_fuel_ratio, 5.0, 30.0, "");
         c.range("charge.fuel_heating_value", self.fuel_heating_value, 1e6, 150e6);
         c.range_plain("charge.combustion_efficiency", self.combustion_efficiency, 0.1, 1.0, "");
-        c.range_plain("charge.residual_fraction", self.residual_fraction, 0.0, 0.5, "");
     }
 }
 

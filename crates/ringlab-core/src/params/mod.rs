@@ -10,6 +10,7 @@ pub mod check;
 mod builds;
 mod engine;
 mod engine_friction;
+mod intake;
 mod liner;
 mod materials;
 mod models;
@@ -26,6 +27,7 @@ pub use builds::Build;
 pub use check::{interp_table, Checker, ConfigError, Validate};
 pub use engine::*;
 pub use engine_friction::EngineFrictionParams;
+pub use intake::IntakeParams;
 pub use liner::*;
 pub use materials::*;
 pub use models::*;
@@ -50,6 +52,9 @@ pub struct Config {
     pub engine: Engine,
     pub operating: Operating,
     pub charge: Charge,
+    /// Carburettor and charge heating (the manifold pressure and trapped temperature).
+    #[serde(default)]
+    pub intake: IntakeParams,
     #[serde(default)]
     pub combustion: Combustion,
     pub rings: Rings,
@@ -126,6 +131,7 @@ impl Config {
         self.engine.validate_into(&mut c);
         self.operating.validate_into(&mut c);
         self.charge.validate_into(&mut c);
+        self.intake.validate_into(&mut c);
         self.combustion.validate_into(&mut c);
         self.rings.check(&mut c, self.engine.bore.si, self.film.nodes);
         self.liner.validate_into(&mut c);
