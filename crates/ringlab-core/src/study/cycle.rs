@@ -101,6 +101,12 @@ pub struct EngineSummary {
     pub trapped_mass_mg: f64,
     pub fuel_mass_mg: f64,
     pub manifold_pressure_bar: f64,
+    /// Mixed temperature of the trapped charge at inlet closing.
+    #[serde(rename = "trapped_temperature_K")]
+    pub trapped_temperature_k: f64,
+    pub residual_fraction: f64,
+    #[serde(rename = "residual_temperature_K")]
+    pub residual_temperature_k: f64,
     #[serde(rename = "heat_release_J")]
     pub heat_release_j: f64,
     /// Heat to the walls (models with a heat balance).
@@ -137,6 +143,9 @@ impl EngineSummary {
             trapped_mass_mg: charge.total_mass * 1e6,
             fuel_mass_mg: charge.fuel_mass * 1e6,
             manifold_pressure_bar: charge.p_intake * 1e-5,
+            trapped_temperature_k: charge.t_trapped,
+            residual_fraction: charge.residual_fraction(),
+            residual_temperature_k: charge.residual_temperature,
             heat_release_j: charge.heat_release,
             wall_heat_j: e.gas.heat_wall.is_finite().then_some(e.gas.heat_wall),
             inertia_force_max_n: max_abs(&e.inertia_total),
