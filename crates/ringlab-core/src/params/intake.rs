@@ -27,7 +27,7 @@ impl Default for IntakeParams {
         IntakeParams {
             carburettor_bore: Qty::from_unit(39.0, "mm"),
             discharge_coefficient: 0.8,
-            idle_area: Qty::from_unit(10.0, "mm2"),
+            idle_area: Qty::from_unit(5.0, "mm2"),
             charge_heating: Qty::new(20.0),
         }
     }
