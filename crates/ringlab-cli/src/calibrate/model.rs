@@ -11,7 +11,6 @@ use ringlab_core::Config;
 use ringlab_doe::calibrate::{EvalStore, Model};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 /// One variant over the schedule; outputs in the order of `wanted` (step 1-based, channel).
 pub struct RunModel {
