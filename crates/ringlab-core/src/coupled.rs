@@ -54,6 +54,11 @@ pub struct CoupledInputs {
     pub film_states: Option<Vec<FilmState>>,
     /// Warm start of the oil transport (the liner film and the beads), with `film_states`.
     pub oil_state: Option<OilTransportState>,
+    /// Friction force (N, per step) on the top and second ring from a previous cycle: the
+    /// first gas pass runs with it instead of without friction, so the gas/film passes
+    /// start near their fixed point (docs/model/coupled-cycle.md, "Passes"). Ignored when
+    /// its length is not the cycle's step count.
+    pub friction_warm: Option<[Vec<f64>; 2]>,
     /// Keep every node's asperity pressure at every step (for wear laws that need it).
     pub record_asperity_pressure: bool,
 }
@@ -68,6 +73,7 @@ impl CoupledInputs {
             gas_state: None,
             film_states: None,
             oil_state: None,
+            friction_warm: None,
             record_asperity_pressure: false,
         }
     }
@@ -115,6 +121,12 @@ impl CoupledCycle {
     }
     pub fn ring_friction_power_w(&self) -> f64 {
         self.films.iter().map(|f| f.mean_power_w).sum()
+    }
+    /// The friction on the gas network's two rings, as [`CoupledInputs::friction_warm`] of a
+    /// later cycle.
+    pub fn friction_warm(&self, cfg: &Config) -> Option<[Vec<f64>; 2]> {
+        let [top, second] = gaspack::network_rings(cfg).ok()?;
+        Some([self.films.get(top)?.force_n.clone(), self.films.get(second)?.force_n.clone()])
     }
     /// Mean blow-by as a volume flow at standard conditions (L/min at 20 °C, 1 atm).
     pub fn blowby_l_per_min(&self, cfg: &Config) -> f64 {
@@ -236,7 +248,9 @@ pub fn solve_coupled(cfg: &Config, trace: Option<&PressureTrace>, inp: &CoupledI
         }
     }
     let radial = radial::radial_model(cfg, &inp.temps, inp.profiles.as_deref())?;
-    let mut gas = solve_gas(cfg, &pack, &radial, &e0, &inp.temps, None, inp.gas_state)?;
+    // the first pass takes the friction of a previous cycle when it has one (same grid)
+    let warm_friction = inp.friction_warm.as_ref().filter(|f| f.iter().all(|v| v.len() == e0.theta.len())).map(|f| [f[0].as_slice(), f[1].as_slice()]);
+    let mut gas = solve_gas(cfg, &pack, &radial, &e0, &inp.temps, warm_friction, inp.gas_state)?;
     let mut pass_inputs = inp.clone();
     let (mut films, mut oil) = solve_films(cfg, &e0, &gas, &radial, &pass_inputs)?;
     let mut passes = 1;

@@ -122,18 +122,25 @@ fn running_in_matches_the_stored_reference() {
     let reference = read_reference();
     let mut failures = Vec::new();
     let mut compared = 0;
+    // largest |Δ|/tolerance per column (printed with --nocapture)
+    let mut worst = vec![0.0f64; COLUMNS.len()];
     for (variant, step, vals) in &reference {
         let rows = &results.iter().find(|(v, _)| v == variant).unwrap_or_else(|| panic!("variant {variant} not run")).1;
         let row = rows.iter().find(|r| r.step == *step).unwrap_or_else(|| panic!("{variant}: step {step} missing"));
         for (name, want) in vals {
-            let col = COLUMNS.iter().find(|c| c.name == name).unwrap_or_else(|| panic!("unknown column {name}"));
+            let ci = COLUMNS.iter().position(|c| c.name == name).unwrap_or_else(|| panic!("unknown column {name}"));
+            let col = &COLUMNS[ci];
             let got = (col.get)(row);
             let tol = col.abs + col.rel * want.abs();
+            worst[ci] = worst[ci].max((got - want).abs() / tol);
             compared += 1;
             if !((got - want).abs() <= tol) {
                 failures.push(format!("{variant} step {step} {name}: {got:e} vs reference {want:e} (tolerance {tol:e})"));
             }
         }
+    }
+    for (c, w) in COLUMNS.iter().zip(&worst) {
+        eprintln!("{:<24} largest |difference| / tolerance = {w:.3}", c.name);
     }
     let n_ref: usize = reference.len();
     let n_run: usize = results.iter().map(|(_, r)| r.len()).sum();

@@ -82,6 +82,7 @@ pub fn run_variant(
                 gas_state: state.gas_state,
                 film_states: state.film_states.clone(),
                 oil_state: state.oil_state.clone(),
+                friction_warm: state.friction_warm.clone(),
                 record_asperity_pressure: wear.record,
             };
             let c = solve_coupled(&cfg, None, &inp).map_err(|e| e.at_update(si + 1, update + 1))?;
@@ -95,6 +96,7 @@ pub fn run_variant(
             state.gas_state = Some(c.gas.final_state);
             state.film_states = Some(c.films.iter().map(|f| f.cycle.final_state.clone()).collect());
             state.oil_state = c.oil.as_ref().map(|o| o.state.clone());
+            state.friction_warm = c.friction_warm(&cfg);
             state.time_s += dt;
             state.cycles += n;
             done += n;

@@ -31,6 +31,10 @@ pub struct RunInState {
     /// Warm start of the oil transport through the pack (`oil.supply = "transport"`).
     #[serde(default)]
     pub oil_state: Option<crate::coupled::OilTransportState>,
+    /// Friction force (N, per crank step) on the top and second ring in the last cycle: the
+    /// next cycle's first gas pass starts from it (docs/model/coupled-cycle.md, "Passes").
+    #[serde(default)]
+    pub friction_warm: Option<[Vec<f64>; 2]>,
     pub steps: Vec<StepRow>,
     pub history: Vec<HistoryRow>,
     /// Rotation trace of the first update of the first step (top ring).
@@ -70,6 +74,7 @@ pub fn initial_state(cfg: &Config) -> Result<RunInState, StudyError> {
         rotation: vec![RotationState::at_rest(0.0); cfg.rings.compression().len()],
         gas_state: None,
         film_states: None,
+        friction_warm: None,
         oil_state: None,
         steps: Vec::new(),
         history: Vec::new(),
