@@ -111,7 +111,15 @@ pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_
         use rayon::prelude::*;
         let cycles: Vec<Result<FilmCycle, StudyError>> = (0..n)
             .into_par_iter()
-            .map(|k| ringlab_film::cycle::solve_periodic(&rings[k].conjunction, &inputs[k], &film_options(cfg, inp, k)).map_err(|source| StudyError::Film { ring: cfg.rings.names()[k].to_string(), source }))
+            .map(|k| {
+                let (conj, opts) = (&rings[k].conjunction, film_options(cfg, inp, k));
+                // warm: the whole film state of the last cycle, no warm-up (ringlab_film docs)
+                match inp.film_states.as_ref().and_then(|s| s.get(k)) {
+                    Some(state) => ringlab_film::cycle::solve_periodic_from(conj, &inputs[k], &opts, state),
+                    None => ringlab_film::cycle::solve_periodic(conj, &inputs[k], &opts),
+                }
+                .map_err(|source| StudyError::Film { ring: cfg.rings.names()[k].to_string(), source })
+            })
             .collect();
         let mut films = Vec::with_capacity(n);
         for (k, (steps_k, cycle)) in inputs.into_iter().zip(cycles).enumerate() {

@@ -83,6 +83,34 @@ pub fn solve_periodic_many(jobs: &[(&RingConjunction, &[FilmStepInput])], opts: 
 pub fn solve_periodic(ring: &RingConjunction, steps: &[FilmStepInput], opts: &PeriodicOptions) -> Result<FilmCycle, FilmError> {
     let mut run = RingRun::new(ring, steps, opts)?;
     run.warm_up(steps)?;
+    periodic_cycles(run, steps, opts)
+}
+
+/// [`solve_periodic`] from a whole film state (the gap and fill at every node, e.g. the
+/// [`FilmCycle::final_state`] of a cycle at nearly the same inputs): the first cycle starts
+/// from it, without the quarter-cycle warm-up, as the pack's transport does with its warm
+/// start (docs/film.md, "Warm start"). A state that does not fit the solver's grid falls
+/// back to [`solve_periodic`] from its minimum gap.
+pub fn solve_periodic_from(ring: &RingConjunction, steps: &[FilmStepInput], opts: &PeriodicOptions, state: &FilmState) -> Result<FilmCycle, FilmError> {
+    let ws = FilmWorkspace::new(ring);
+    let n = ws.grid().len();
+    if state.h_m.len() != n || state.theta.len() != n {
+        return solve_periodic(ring, steps, &PeriodicOptions { initial_h_min_m: Some(state.h_min_m), ..*opts });
+    }
+    ring.validate()?;
+    if steps.is_empty() {
+        return Err(FilmError::invalid("steps", 0.0, "", "need at least one step"));
+    }
+    for (i, s) in steps.iter().enumerate() {
+        s.validate(i)?;
+    }
+    positive("periodic.tolerance", opts.tolerance, "")?;
+    let run = RingRun::with_state(ring, ws, state.clone(), steps.len()).recording_pressure(opts.record_asperity_pressure);
+    periodic_cycles(run, steps, opts)
+}
+
+/// Cycles from the run's current state until the film state repeats.
+fn periodic_cycles(mut run: RingRun<'_>, steps: &[FilmStepInput], opts: &PeriodicOptions) -> Result<FilmCycle, FilmError> {
     let max_cycles = opts.max_cycles.max(1);
     let mut residual = f64::INFINITY;
     while run.cycles < max_cycles {
