@@ -38,8 +38,15 @@ fn opt(v: Option<f64>) -> Cell {
     Cell::from(v.unwrap_or(f64::NAN))
 }
 
-/// steps.csv, history.csv and rotation.csv of one variant.
-pub fn write_variant_tables(dir: &OutputDir, s: &RunInState, measured: Option<&MeasuredSteps>) -> Result<(), CliError> {
+/// Whether [`write_variant_tables`] writes rotation.csv or keeps the one on disk.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Trace {
+    Write,
+    Keep,
+}
+
+/// steps.csv, history.csv and (with [`Trace::Write`]) rotation.csv of one variant.
+pub fn write_variant_tables(dir: &OutputDir, s: &RunInState, measured: Option<&MeasuredSteps>, trace: Trace) -> Result<(), CliError> {
     let mut cols = vec![
         "step", "rpm", "throttle", "duration_min", "brake_torque_Nm", "indicated_torque_Nm", "ring_friction_power_W", "ring_fmep_bar", "blowby_L_per_min",
         "coolant_degC", "liner_tdc_degC", "top_ring_degC", "top_h_min_um", "top_wear_um", "second_wear_um", "liner_wear_um", "top_sigma_um", "coating_left_um",
@@ -136,7 +143,7 @@ pub fn write_variant_tables(dir: &OutputDir, s: &RunInState, measured: Option<&M
         h.push(row);
     }
     dir.write_table("history.csv", &h)?;
-    if !s.rotation_trace.is_empty() {
+    if trace == Trace::Write && !s.rotation_trace.is_empty() {
         dir.write_table("rotation.csv", &ringlab_rotation::trace_table(&s.rotation_trace, 0.0, s.rotation_trace_step_rad))?;
     }
     Ok(())

@@ -93,8 +93,14 @@ struct Observer {
 impl Observer {
     fn save(&self, variant: &str, s: &RunInState) -> Result<(), CliError> {
         let dir = self.dirs.get(variant).ok_or_else(|| CliError::msg(format!("no output folder for variant `{variant}`")))?;
-        dir.write_json("state.json", s)?;
-        runout::write_variant_tables(dir, s, self.measured.as_ref())
+        // compact JSON: the state is read back only by --resume (docs/outputs.md); pretty
+        // printing made it three times larger and its formatting a share of the run
+        let text = serde_json::to_vec(s).map_err(|e| CliError::msg(format!("state of variant `{variant}` does not serialise: {e}")))?;
+        dir.write_bytes("state.json", &text)?;
+        // the rotation trace is recorded in the first step and never changes after it: its
+        // table is written then (and again with the final tables), not at every step
+        let trace = if s.next_step == 1 || !dir.file("rotation.csv").exists() { runout::Trace::Write } else { runout::Trace::Keep };
+        runout::write_variant_tables(dir, s, self.measured.as_ref(), trace)
     }
 }
 
@@ -198,7 +204,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
             bar.finish();
         }
         let dir = &observer.dirs[&r.name];
-        runout::write_variant_tables(dir, &r.state, opts.measured.as_ref())?;
+        runout::write_variant_tables(dir, &r.state, opts.measured.as_ref(), runout::Trace::Write)?;
         runout::variant_plots(dir, &r.state, a.flags.png)?;
     }
     let mut summary = serde_json::Value::Object(super::summary_map(&study.summary(&cfg, &opts, &done)));
