@@ -42,9 +42,24 @@ pub fn gt_f52(lambda: f64) -> f64 {
 const TABLE_MAX: f64 = 10.0;
 const TABLE_PER_UNIT: f64 = 256.0;
 
+/// One log-linear table: the value at each node and the step of ln F to the next, so
+/// that an interpolation is F_i · exp(f Δ_i) with a small argument (|f Δ| < 0.05 over the
+/// table, see [`exp_small`]) instead of a libm `exp` of the interpolated logarithm.
+struct LogTable {
+    value: Vec<f64>,
+    dln: Vec<f64>,
+}
+
+impl LogTable {
+    fn new(ln: &[f64]) -> Self {
+        let dln: Vec<f64> = ln.windows(2).map(|w| w[1] - w[0]).chain(std::iter::once(0.0)).collect();
+        LogTable { value: ln.iter().map(|v| v.exp()).collect(), dln }
+    }
+}
+
 struct GtTable {
-    ln_f52: Vec<f64>,
-    ln_f2: Vec<f64>,
+    ln_f52: LogTable,
+    ln_f2: LogTable,
 }
 
 fn table() -> &'static GtTable {
@@ -53,14 +68,14 @@ fn table() -> &'static GtTable {
         let n = (TABLE_MAX * TABLE_PER_UNIT) as usize + 2;
         let lam = |i: usize| i as f64 / TABLE_PER_UNIT;
         GtTable {
-            ln_f52: (0..n).map(|i| gt_f52(lam(i)).ln()).collect(),
-            ln_f2: (0..n).map(|i| gt_f2(lam(i)).ln()).collect(),
+            ln_f52: LogTable::new(&(0..n).map(|i| gt_f52(lam(i)).ln()).collect::<Vec<_>>()),
+            ln_f2: LogTable::new(&(0..n).map(|i| gt_f2(lam(i)).ln()).collect::<Vec<_>>()),
         }
     })
 }
 
 #[inline]
-fn interp(tab: &[f64], lambda: f64) -> f64 {
+fn interp(tab: &LogTable, lambda: f64) -> f64 {
     let l = lambda.max(0.0);
     if l >= TABLE_MAX {
         return 0.0;
@@ -68,7 +83,20 @@ fn interp(tab: &[f64], lambda: f64) -> f64 {
     let s = l * TABLE_PER_UNIT;
     let i = s as usize;
     let f = s - i as f64;
-    (tab[i] + f * (tab[i + 1] - tab[i])).exp()
+    tab.value[i] * exp_small(f * tab.dln[i])
+}
+
+/// eˣ for |x| ≤ 0.05 (the largest step of ln F₂ or ln F_{5/2} between table nodes is
+/// 0.04, at λ = 10): Taylor series to x⁹, truncation below 0.05¹⁰/10! ≈ 3e-20, so the
+/// result equals libm's `exp` to round-off (checked in the tests).
+#[inline]
+fn exp_small(x: f64) -> f64 {
+    const C: [f64; 10] = [1.0, 1.0, 1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0, 1.0 / 40320.0, 1.0 / 362880.0];
+    let mut r = C[9];
+    for c in C[..9].iter().rev() {
+        r = r * x + c;
+    }
+    r
 }
 
 /// The solver's tables of ln F₂ and ln F_{5/2}, fetched once per solve so the per-node
@@ -216,6 +244,30 @@ mod tests {
         assert!((f0 - 0.616_634).abs() < 1e-5, "F5/2(0) = {f0}");
         assert!(((gt_f52(1e-6) - f0) / f0).abs() < 1e-4);
         assert!((gt_f2(0.0) - 0.5).abs() < 1e-14);
+    }
+
+    #[test]
+    fn small_exp_equals_libm_exp_over_the_tables() {
+        let t = table();
+        for tab in [&t.ln_f52, &t.ln_f2] {
+            let big = tab.dln.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+            assert!(big <= 0.05, "largest step of ln F {big} outside exp_small's range");
+        }
+        let mut x = -0.05;
+        while x <= 0.05 {
+            assert!((exp_small(x) - x.exp()).abs() <= 2.0 * f64::EPSILON * x.exp(), "x = {x}");
+            x += 1e-4;
+        }
+        // and the interpolant is the log-linear one it replaces, to round-off
+        let mut l = 0.0;
+        while l < 9.99 {
+            let s = l * TABLE_PER_UNIT;
+            let (i, f) = (s as usize, s - (s as usize) as f64);
+            let ln = |tab: &LogTable, i: usize| tab.value[i].ln();
+            let old = (ln(&t.ln_f52, i) + f * (ln(&t.ln_f52, i + 1) - ln(&t.ln_f52, i))).exp();
+            assert!((gt_f52_fast(l) - old).abs() <= 1e-13 * old, "λ = {l}");
+            l += 0.0037;
+        }
     }
 
     #[test]
