@@ -215,9 +215,11 @@ fn film_inputs(cfg: &Config, k: usize, e: &EngineCycle, gas: &GasCycle, radial: 
         .collect())
 }
 
-fn solve_films(cfg: &Config, e: &EngineCycle, gas: &GasCycle, radial: &RadialModel, inp: &CoupledInputs) -> Result<(Vec<RingFilm>, Option<OilTransport>), StudyError> {
+/// `same_point`: the warm film states are this cycle's own, from the previous gas/film pass
+/// (see [`oil::solve_films`]).
+fn solve_films(cfg: &Config, e: &EngineCycle, gas: &GasCycle, radial: &RadialModel, inp: &CoupledInputs, same_point: bool) -> Result<(Vec<RingFilm>, Option<OilTransport>), StudyError> {
     let inputs = (0..cfg.rings.len()).map(|k| film_inputs(cfg, k, e, gas, radial, &inp.temps)).collect::<Result<Vec<_>, _>>()?;
-    oil::solve_films(cfg, inputs, &e.position, inp)
+    oil::solve_films(cfg, inputs, &e.position, inp, same_point)
 }
 
 fn solve_gas(cfg: &Config, pack: &RingPackGas, radial: &RadialModel, e: &EngineCycle, temps: &PackTemperatures, friction: Option<[&[f64]; 2]>, warm: Option<GasState>) -> Result<GasCycle, StudyError> {
@@ -252,7 +254,7 @@ pub fn solve_coupled(cfg: &Config, trace: Option<&PressureTrace>, inp: &CoupledI
     let warm_friction = inp.friction_warm.as_ref().filter(|f| f.iter().all(|v| v.len() == e0.theta.len())).map(|f| [f[0].as_slice(), f[1].as_slice()]);
     let mut gas = solve_gas(cfg, &pack, &radial, &e0, &inp.temps, warm_friction, inp.gas_state)?;
     let mut pass_inputs = inp.clone();
-    let (mut films, mut oil) = solve_films(cfg, &e0, &gas, &radial, &pass_inputs)?;
+    let (mut films, mut oil) = solve_films(cfg, &e0, &gas, &radial, &pass_inputs, false)?;
     let mut passes = 1;
     let residual = loop {
         let fr = [films[top].force_n.as_slice(), films[second].force_n.as_slice()];
@@ -265,7 +267,7 @@ pub fn solve_coupled(cfg: &Config, trace: Option<&PressureTrace>, inp: &CoupledI
         // the films again on the new land pressures, each warm-started from the last pass
         pass_inputs.film_states = Some(films.iter().map(|f| f.cycle.final_state.clone()).collect());
         pass_inputs.oil_state = oil.as_ref().map(|o| o.state.clone());
-        (films, oil) = solve_films(cfg, &e0, &gas, &radial, &pass_inputs)?;
+        (films, oil) = solve_films(cfg, &e0, &gas, &radial, &pass_inputs, true)?;
         passes += 1;
     };
     if residual >= COUPLING_TOLERANCE {

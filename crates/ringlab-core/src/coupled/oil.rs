@@ -81,8 +81,14 @@ fn ring_film(cfg: &Config, k: usize, temps: &PackTemperatures, inputs: Vec<FilmS
 
 /// Solve every ring's film over the cycle from its step inputs (`inputs[k]`, in pack
 /// order), flooded or with the oil transport as `oil.supply` says; `piston_position_m` is
-/// the piston's displacement from TDC per step.
-pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_position_m: &[f64], inp: &CoupledInputs) -> Result<(Vec<RingFilm>, Option<OilTransport>), StudyError> {
+/// the piston's displacement from TDC per step. With `same_point` the warm film states are
+/// the previous gas/film pass's of this same cycle: a flooded film then starts its first
+/// cycle from the whole state, without the warm-up (`solve_periodic_from`; one cycle then
+/// meets the tolerance). A warm state from another operating point or wear state (the last
+/// wear update) gives only its gap, and the quarter-cycle warm-up adapts the film to the new
+/// inputs: from the whole state the first cycle then missed the tolerance and a second was
+/// needed in 92 of the default running-in's 120 updates (docs/benchmarks.md).
+pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_position_m: &[f64], inp: &CoupledInputs, same_point: bool) -> Result<(Vec<RingFilm>, Option<OilTransport>), StudyError> {
     let n = cfg.rings.len();
     let offsets = ringpack::ring_offsets(cfg);
     let mut rings = Vec::with_capacity(n);
@@ -113,8 +119,7 @@ pub(super) fn solve_films(cfg: &Config, inputs: Vec<Vec<FilmStepInput>>, piston_
             .into_par_iter()
             .map(|k| {
                 let (conj, opts) = (&rings[k].conjunction, film_options(cfg, inp, k));
-                // warm: the whole film state of the last cycle, no warm-up (ringlab_film docs)
-                match inp.film_states.as_ref().and_then(|s| s.get(k)) {
+                match inp.film_states.as_ref().and_then(|s| s.get(k)).filter(|_| same_point) {
                     Some(state) => ringlab_film::cycle::solve_periodic_from(conj, &inputs[k], &opts, state),
                     None => ringlab_film::cycle::solve_periodic(conj, &inputs[k], &opts),
                 }
