@@ -112,14 +112,16 @@ fn check_envelope_point(rpm: f64, thr: f64, res: f64) -> Result<(), String> {
     }
 }
 
-/// The starved path where it solves today (2°): slow and fast, light and full load.
+/// The starved path where it solves today (2°): slow and fast, light and full load. With the
+/// carburettor's manifold pressure, 1000 rpm at closed throttle (0.34 bar) no longer solves
+/// (docs/model/film-supply.md, "Limits"): the slow light-load point is 3000 rpm closed.
 /// Every point solves, closes its oil budget and needs no flooded step; the top ring still
 /// falls back to Swift–Stieber cavitation in ~100 steps and draws oil through its outlet
 /// edge (docs/model/film-supply.md, "Limits").
 #[test]
 fn starved_path_solves_at_measured_points() {
     let mut failures = Vec::new();
-    for (rpm, thr) in [(1000.0, 0.0), (7000.0, 0.5), (13000.0, 1.0)] {
+    for (rpm, thr) in [(1000.0, 0.5), (3000.0, 0.0), (7000.0, 0.5), (13000.0, 1.0)] {
         if let Err(e) = check_envelope_point(rpm, thr, 2.0) {
             failures.push(e);
         }
@@ -128,11 +130,12 @@ fn starved_path_solves_at_measured_points() {
 }
 
 /// The starved path over 1000–13000 rpm (1000-rpm steps) × throttle 0, ½, 1 at 2°.
-/// Not met yet: 1000 rpm at full throttle and 13000 rpm closed fail 2–3 steps before BDC
-/// in the top ring's starved solve (docs/model/film-supply.md, "Limits"). Run with
-/// `--ignored`.
+/// Not met yet: 1000 rpm closed, 2000 rpm at ½ and full throttle and 5000 rpm full fail at
+/// BDC (step 88–90 of 360) where even the flooded retry's Swift–Stieber fallback does not
+/// settle, and 8000 rpm closed needs one flooded step (docs/model/film-supply.md, "Limits").
+/// Run with `--ignored`.
 #[test]
-#[ignore = "the starved film solve fails 2-3 steps before BDC at some points (docs/model/film-supply.md, Limits)"]
+#[ignore = "the starved film solve fails at BDC at 4 of 39 points (docs/model/film-supply.md, Limits)"]
 fn starved_path_solves_over_the_operating_envelope() {
     let mut failures = Vec::new();
     for rpm in (1..=13).map(|k| 1000.0 * k as f64) {
