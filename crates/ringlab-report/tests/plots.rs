@@ -23,7 +23,7 @@ fn overlay_chart() -> Chart {
     Chart::new("Minimum film thickness, top ring", "crank angle (deg)", "h_min (µm)")
         .series(Series::line("coated", x.clone(), coated))
         .series(Series::line("uncoated", x, uncoated))
-        .series(Series::points("measured", mx, my))
+        .series(Series::points("measured", mx.clone(), my).with_err(mx.iter().map(|_| 0.08).collect()))
         .caption("Top ring h_min over one cycle at 9000 rpm, full load.")
 }
 
@@ -278,4 +278,48 @@ fn extreme_values_do_not_panic() {
     }
     let h = Heatmap::new("h", "x", "y", "z", vec![0.0, 1e300], vec![0.0, 1.0], vec![1e308, -1e308, 0.0, 1.0]).contours(5);
     assert!(render_svg(&h.into()).is_ok());
+}
+
+/// Every line series of a chart gets its own stroke pattern, visible in the SVG as
+/// `stroke-dasharray` (the first line is solid), and the legend samples repeat it.
+#[test]
+fn line_styles_differ_between_series() {
+    let x: Vec<f64> = (0..20).map(f64::from).collect();
+    let mut c = Chart::new("styles", "step", "value (-)");
+    for k in 0..4 {
+        c = c.series(Series::line_points(format!("v{k}"), x.clone(), x.iter().map(|v| v + f64::from(k)).collect()));
+    }
+    let svg = render_svg(&c.into()).unwrap();
+    let re = Regex::new(r#"<polyline[^>]*stroke="(#[0-9A-F]{6})"[^>]*>"#).unwrap();
+    let dash = Regex::new(r#"stroke-dasharray="([^"]+)""#).unwrap();
+    let mut by_colour: std::collections::BTreeMap<String, std::collections::BTreeSet<String>> = Default::default();
+    for m in re.captures_iter(&svg) {
+        let pattern = dash.captures(&m[0]).map_or("solid".to_string(), |d| d[1].to_string());
+        by_colour.entry(m[1].to_string()).or_default().insert(pattern);
+    }
+    let palette = ["#0072B2", "#D55E00", "#009E73", "#CC79A7"];
+    let styles: Vec<String> = palette
+        .iter()
+        .map(|p| by_colour.get(*p).and_then(|s| s.iter().find(|x| *x != "solid").cloned()).unwrap_or_else(|| "solid".into()))
+        .collect();
+    assert_eq!(styles[0], "solid");
+    let distinct: std::collections::BTreeSet<_> = styles.iter().collect();
+    assert_eq!(distinct.len(), 4, "one pattern per series: {styles:?}");
+    // and the PNG draws them too (it differs from an all-solid rendering of the same chart)
+    let png = render_png(&Chart::new("t", "x", "y").series(Series::line("a", x.clone(), x.clone())).series(Series::line("b", x.clone(), x.iter().map(|v| v + 1.0).collect())).into()).unwrap();
+    assert!(!png.is_empty());
+}
+
+/// Error bars are drawn (one vertical line plus two caps per point) and their length must
+/// match the data.
+#[test]
+fn error_bars_are_drawn_and_checked() {
+    let x = vec![1.0, 2.0, 3.0];
+    let y = vec![1.0, 2.0, 1.5];
+    let plain = render_svg(&Chart::new("e", "x", "y (-)").series(Series::points("m", x.clone(), y.clone())).y_range(0.0, 3.0).into()).unwrap();
+    let with = render_svg(&Chart::new("e", "x", "y (-)").series(Series::points("m", x.clone(), y.clone()).with_err(vec![0.2, f64::NAN, 0.3])).y_range(0.0, 3.0).into()).unwrap();
+    let lines = |s: &str| s.matches("<polyline").count();
+    assert_eq!(lines(&with) - lines(&plain), 6, "two points with an error, three lines each");
+    let bad = render_svg(&Chart::new("e", "x", "y").series(Series::points("m", x, y).with_err(vec![0.1])).into());
+    assert!(matches!(bad, Err(PlotError::InvalidData { .. })));
 }

@@ -108,7 +108,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, b: &Bars, sc: Sca
     frame::border(&chart, &xa, &ya, sc)?;
     if let Some(side) = side {
         let rows = chart.plotting_area().get_pixel_range().1;
-        legend::draw(root, &entries, (side.get_pixel_range().0.start, rows.start), rows.end - rows.start, sc)?;
+        legend::draw(root, &entries, (side.get_pixel_range().0.start, rows.start), rows.end - rows.start, sc, false)?;
     }
     Ok(())
 }

@@ -5,6 +5,7 @@ use std::collections::HashSet;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::dash::{self, Dash};
 use super::axis::{auto_range, equalize, finite_bounds, to_plot, user_range, Axis};
 use super::decimate;
 use super::frame::{self, draw_err, is_angle_label, plot_dims, y_label_area};
@@ -136,13 +137,27 @@ fn colours(c: &Chart) -> Vec<RGBColor> {
     out
 }
 
-/// Legend entries and marker shapes, in series order.
-fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>) {
+/// Line style of the `k`-th line of a chart: the four styles cycle faster than the eight
+/// colours, and after a full round of colours the style shifts by one, so no two of the
+/// first 32 lines share both colour and style.
+fn nth_dash(k: usize) -> Dash {
+    Dash::nth(k + k / PALETTE.len())
+}
+
+/// Legend entries, marker shapes and line styles, in series order.
+fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>, Vec<Dash>) {
     let mut entries = Vec::new();
     let mut shapes = Vec::new();
-    let mut markers = 0;
+    let mut dashes = Vec::new();
+    let (mut markers, mut lines) = (0, 0);
     for (i, s) in c.series.iter().enumerate() {
-        let dashed = i >= PALETTE.len();
+        let dash = if has_line(s.kind) {
+            lines += 1;
+            nth_dash(lines - 1)
+        } else {
+            Dash::Solid
+        };
+        dashes.push(dash);
         let shape = match s.kind {
             SeriesKind::Points | SeriesKind::LinePoints => {
                 markers += 1;
@@ -156,18 +171,58 @@ fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>) {
         }
         let sample = match (s.kind, shape) {
             (SeriesKind::Points, Some(shape)) => Sample::Marker { shape, filled: false },
-            (SeriesKind::LinePoints, Some(shape)) => Sample::LineMarker { shape, dashed },
-            _ => Sample::Line { dashed },
+            (SeriesKind::LinePoints, Some(shape)) => Sample::LineMarker { shape, dash },
+            _ => Sample::Line { dash },
         };
         entries.push(Entry { label: s.label.clone(), color: colors[i], sample });
     }
-    (entries, shapes)
+    (entries, shapes, dashes)
 }
 
-pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Scale) -> Result<(), PlotError> {
+/// Vertical ± error bars with short caps, clipped to the plot box.
+fn error_bars<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, frame::Coord>,
+    s: &Series,
+    c: &Chart,
+    (xa, ya): (&Axis, &Axis),
+    color: RGBColor,
+    sc: Scale,
+) -> Result<(), PlotError> {
+    let Some(err) = &s.err else { return Ok(()) };
+    let style = color.stroke_width(sc.stroke(1.2));
+    let cap = sc.px(4.0);
+    for ((x, y), e) in s.x.iter().zip(&s.y).zip(err) {
+        if !e.is_finite() || *e <= 0.0 {
+            continue;
+        }
+        let (Some(px), Some(lo), Some(hi)) = (to_plot(*x, c.log_x), to_plot(y - e, c.log_y), to_plot(y + e, c.log_y)) else { continue };
+        if !xa.contains(px) {
+            continue;
+        }
+        let (lo, hi) = (lo.max(ya.lo), hi.min(ya.hi));
+        if lo >= hi {
+            continue;
+        }
+        let a = chart.backend_coord(&(px, lo));
+        let b = chart.backend_coord(&(px, hi));
+        root.draw(&PathElement::new(vec![a, b], style)).map_err(draw_err)?;
+        for end in [a, b] {
+            root.draw(&PathElement::new(vec![(end.0 - cap, end.1), (end.0 + cap, end.1)], style)).map_err(draw_err)?;
+        }
+    }
+    Ok(())
+}
+
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Scale, raster: bool) -> Result<(), PlotError> {
     for s in &c.series {
         if s.x.len() != s.y.len() {
             return Err(PlotError::LengthMismatch { title: c.title.clone(), series: s.label.clone(), x: s.x.len(), y: s.y.len() });
+        }
+        if let Some(e) = &s.err {
+            if e.len() != s.y.len() {
+                return Err(PlotError::InvalidData { title: c.title.clone(), what: format!("series `{}` has {} y values but {} error values", s.label, s.y.len(), e.len()) });
+            }
         }
     }
     let pts: Vec<_> = c.series.iter().map(|s| plot_points(s, c.log_x, c.log_y)).collect();
@@ -183,7 +238,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     };
 
     let colors = colours(c);
-    let (entries, shapes) = styles(c, &colors);
+    let (entries, shapes, dashes) = styles(c, &colors);
     let area = frame::title_area(root, &c.title, sc)?;
     let legend_w = legend::panel_width(&entries, sc)?;
     let (plot_area, side) = if legend_w > 0.0 {
@@ -225,21 +280,15 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     let bx = (xa.lo, xa.hi, ya.lo, ya.hi);
     for (i, s) in c.series.iter().enumerate() {
         let color = colors[i];
-        let style = color.stroke_width(sc.stroke(2.0));
         if has_line(s.kind) {
             let width = chart.plotting_area().dim_in_pixel().0 as i32;
             for run in clipped_runs(&pts[i], bx) {
                 let run = decimate::thin(run, width, |p| chart.backend_coord(&p));
-                if i >= PALETTE.len() {
-                    chart
-                        .plotting_area()
-                        .draw(&plotters::element::DashedPathElement::new(run, sc.px(8.0), sc.px(5.0), style))
-                        .map_err(draw_err)?;
-                } else {
-                    chart.plotting_area().draw(&PathElement::new(run, style)).map_err(draw_err)?;
-                }
+                let px: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
+                dash::draw_line(root, &px, color, sc.stroke(2.0), dashes[i], sc, raster)?;
             }
         }
+        error_bars(root, &chart, s, c, (&xa, &ya), color, sc)?;
         if has_line(s.kind) && shapes[i].is_none() {
             // a finite point between two gaps has no line to be part of: show it as a dot
             for p in isolated(&pts[i]) {
@@ -268,7 +317,7 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     if let Some(side) = side {
         let rows = chart.plotting_area().get_pixel_range().1;
         let x0 = side.get_pixel_range().0.start;
-        legend::draw(root, &entries, (x0, rows.start), rows.end - rows.start, sc)?;
+        legend::draw(root, &entries, (x0, rows.start), rows.end - rows.start, sc, raster)?;
     }
     Ok(())
 }

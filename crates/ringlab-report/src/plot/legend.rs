@@ -5,6 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::dash::{self, Dash};
 use super::frame::{draw_err, font, text_width};
 use super::style::{Scale, FONT_LEGEND};
 use super::PlotError;
@@ -64,9 +65,9 @@ pub fn marker<DB: DrawingBackend>(
 /// How a legend entry's sample looks.
 #[derive(Debug, Clone, Copy)]
 pub enum Sample {
-    Line { dashed: bool },
+    Line { dash: Dash },
     Marker { shape: Marker, filled: bool },
-    LineMarker { shape: Marker, dashed: bool },
+    LineMarker { shape: Marker, dash: Dash },
     Box,
 }
 
@@ -77,7 +78,8 @@ pub struct Entry {
     pub sample: Sample,
 }
 
-const SAMPLE_W: f64 = 28.0;
+// wide enough to show a whole dash-dot period
+const SAMPLE_W: f64 = 34.0;
 const GAP: f64 = 8.0;
 const ROW: f64 = 22.0;
 const MIN_ROW: f64 = 15.0;
@@ -122,6 +124,7 @@ pub fn draw<DB: DrawingBackend>(
     (x0, y0): (i32, i32),
     height: i32,
     sc: Scale,
+    raster: bool,
 ) -> Result<(), PlotError> {
     let avail = f64::from(height) / sc.0;
     let row_d = (avail / entries.len().max(1) as f64).clamp(MIN_ROW, ROW);
@@ -139,24 +142,13 @@ pub fn draw<DB: DrawingBackend>(
         let xs = x0 + sc.px(GAP);
         let xe = xs + sc.px(SAMPLE_W);
         let lw = sc.stroke(2.0);
-        let line = |dashed: bool| -> Result<(), PlotError> {
-            if dashed {
-                let d = (xe - xs) / 5;
-                for i in [0, 2, 4] {
-                    root.draw(&PathElement::new(vec![(xs + i * d, yc), (xs + (i + 1) * d, yc)], e.color.stroke_width(lw)))
-                        .map_err(draw_err)?;
-                }
-                Ok(())
-            } else {
-                root.draw(&PathElement::new(vec![(xs, yc), (xe, yc)], e.color.stroke_width(lw))).map_err(draw_err)
-            }
-        };
+        let line = |d: Dash| -> Result<(), PlotError> { dash::draw_line(root, &[(xs, yc), (xe, yc)], e.color, lw, d, sc, raster) };
         let mid = ((xs + xe) / 2, yc);
         match e.sample {
-            Sample::Line { dashed } => line(dashed)?,
+            Sample::Line { dash } => line(dash)?,
             Sample::Marker { shape, filled } => marker(root, shape, mid, sc.px(4.0), e.color, filled, sc)?,
-            Sample::LineMarker { shape, dashed } => {
-                line(dashed)?;
+            Sample::LineMarker { shape, dash } => {
+                line(dash)?;
                 marker(root, shape, mid, sc.px(4.0), e.color, true, sc)?;
             }
             Sample::Box => {

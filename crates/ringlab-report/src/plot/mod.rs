@@ -7,6 +7,7 @@ mod bars;
 mod chart;
 mod colorbar;
 mod contour;
+mod dash;
 mod decimate;
 mod font;
 mod frame;
@@ -42,11 +43,14 @@ pub struct Series {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub kind: SeriesKind,
+    /// Optional ± error (one standard deviation) per point, drawn as vertical bars; NaN
+    /// draws none at that point.
+    pub err: Option<Vec<f64>>,
 }
 
 impl Series {
     pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>, kind: SeriesKind) -> Self {
-        Series { label: label.into(), x, y, kind }
+        Series { label: label.into(), x, y, kind, err: None }
     }
     pub fn line(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::Line)
@@ -56,6 +60,11 @@ impl Series {
     }
     pub fn line_points(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::LinePoints)
+    }
+    /// The same series with ± error bars (one value per point).
+    pub fn with_err(mut self, err: Vec<f64>) -> Self {
+        self.err = Some(err);
+        self
     }
     pub fn step(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::Step)

@@ -18,7 +18,7 @@ pub const PNG_SCALE: f64 = 2.0;
 fn draw_any<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, fig: &Figure, sc: Scale, raster: bool) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(draw_err)?;
     match fig {
-        Figure::Chart(c) => chart::draw(root, c, sc),
+        Figure::Chart(c) => chart::draw(root, c, sc, raster),
         Figure::Heatmap(h) => heatmap::draw(root, h, sc),
         Figure::Bars(b) => bars::draw(root, b, sc),
         Figure::TriMap(t) => trimap::draw(root, t, sc, raster),
@@ -43,6 +43,7 @@ pub fn render_svg(fig: &Figure) -> Result<String, PlotError> {
     match fig {
         Figure::TriMap(_) => svg = svg.replace("<polygon ", "<polygon shape-rendering=\"crispEdges\" "),
         Figure::Heatmap(_) => svg = svg.replace("<rect ", "<rect shape-rendering=\"crispEdges\" "),
+        Figure::Chart(_) => svg = super::dash::svg_dasharray(&svg),
         _ => {}
     }
     Ok(insert_meta(&svg, fig.title(), fig.caption()))
