@@ -11,9 +11,9 @@
 pub mod plot;
 
 pub use plot::{
-    read_svg_meta, render_png, render_svg, write_figure, Bars, Chart, Figure, Heatmap, PlotError, Series, SeriesKind, SvgMeta,
+    read_svg_meta, render_png, render_svg, write_figure, Bars, Chart, Figure, Heatmap, PlotError, Series, SeriesKind, StripRow, SvgMeta,
     TriMap, PALETTE, PNG_SCALE,
 };
 pub mod report;
 
-pub use report::{build_report, render_report, ReportError, ReportOptions};
+pub use report::{build_report, render_report, ReportError, ReportOptions, ResultsTable};

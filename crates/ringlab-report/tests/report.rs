@@ -137,6 +137,42 @@ fn figures_beyond_the_limit_are_linked_not_embedded() {
     let html = render_report(out.path(), &opts).unwrap();
     assert_eq!(html.matches("<svg ").count(), 2);
     // one skipped figure in each variant folder
-    assert_eq!(html.matches("1 figure not embedded (the report shows at most 2)").count(), 2 * 2, "in the section and in the list of all warnings");
+    assert_eq!(html.matches("1 figure not embedded (the report shows at most 2)").count(), 1, "the same warning of both variant folders is listed once");
+    assert!(html.contains("(2 times)"));
     assert!(html.contains("<a href=\"coated/wear.svg\">"));
+}
+
+/// A study's page opens with its results table, then its key figures in the order given;
+/// the other figures follow under their group headings.
+#[test]
+fn results_table_comes_before_the_first_figure_and_key_figures_lead() {
+    let d = tempfile::tempdir().unwrap();
+    let out = synthetic(&d.path().join("run"));
+    let x = vec![0.0, 1.0];
+    for stem in ["blowby", "coolant"] {
+        write_figure(&out, stem, &Chart::new(stem, "step", "v (-)").series(Series::line("a", x.clone(), x.clone())).into(), false).unwrap();
+    }
+    let mut opts = ReportOptions::new("1");
+    opts.results = vec![ringlab_report::ResultsTable {
+        title: "performance".into(),
+        first: "variant".into(),
+        columns: vec![("torque mean".into(), "Nm".into())],
+        rows: vec![("coated".into(), vec!["38.71".into()]), ("uncoated".into(), vec!["37.5".into()])],
+    }];
+    opts.headline = vec!["coolant.svg".into(), "torque.svg".into()];
+    opts.groups = vec![("Gas".into(), vec!["blowby.svg".into()])];
+    let html = render_report(out.path(), &opts).unwrap();
+    let table = html.find("<table class=\"results\"").expect("results table");
+    let first_fig = html.find("<figure").unwrap();
+    assert!(table < first_fig, "results table before the first figure");
+    assert!(html[table..first_fig].contains("38.71") && html[table..first_fig].contains("Nm"));
+    let figs: Vec<usize> = html.match_indices("<figure id=\"fig-").map(|(i, _)| i).collect();
+    assert!(html[figs[0]..].starts_with("<figure id=\"fig-coolant-svg\""), "{}", &html[figs[0]..figs[0] + 40]);
+    assert!(html[figs[1]..].starts_with("<figure id=\"fig-torque-svg\""));
+    assert!(html[figs[2]..].starts_with("<figure id=\"fig-blowby-svg\""), "then the groups");
+    assert!(html.contains("<h3 id=\"results-gas\">Gas</h3>") || html.contains(">Gas</h3>"));
+    assert!(html.contains(">More figures</h3>"), "the ungrouped surface map");
+    // key figures are shown once
+    assert_eq!(html.matches("<figure id=\"fig-torque-svg\"").count(), 1);
+    assert!(html.contains("Figure 1.</strong> coolant"));
 }

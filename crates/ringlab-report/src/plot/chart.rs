@@ -214,6 +214,44 @@ fn error_bars<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Height of one strip row in design pixels.
+pub const STRIP_ROW: f64 = 22.0;
+const FONT_STRIP: f64 = 13.0;
+
+/// The strip rows under the x axis, in the band `band` (backend pixel rows) of `root`.
+fn draw_strip<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, frame::Coord>,
+    c: &Chart,
+    xa: &Axis,
+    band_top: i32,
+    sc: Scale,
+) -> Result<(), PlotError> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let left = chart.plotting_area().get_pixel_range().0.start;
+    for (k, row) in c.strip.iter().enumerate() {
+        let yc = band_top + sc.px(STRIP_ROW * (k as f64 + 0.5));
+        let label = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Right, VPos::Center));
+        root.draw(&Text::new(row.label.clone(), (left - sc.px(8.0), yc), label)).map_err(draw_err)?;
+        let style = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Center, VPos::Center));
+        let mut right_edge = i32::MIN;
+        for (x, t) in row.x.iter().zip(&row.text) {
+            let Some(px) = to_plot(*x, c.log_x) else { continue };
+            if !xa.contains(px) || t.is_empty() {
+                continue;
+            }
+            let at = chart.backend_coord(&(px, xa.lo)).0;
+            let w = frame::text_width(t, FONT_STRIP, sc)?;
+            if at - w / 2 <= right_edge + sc.px(3.0) {
+                continue;
+            }
+            right_edge = at + w / 2;
+            root.draw(&Text::new(t.clone(), (at, yc), style.clone())).map_err(draw_err)?;
+        }
+    }
+    Ok(())
+}
+
 pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Scale, raster: bool) -> Result<(), PlotError> {
     for s in &c.series {
         if s.x.len() != s.y.len() {
@@ -240,6 +278,15 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     let colors = colours(c);
     let (entries, shapes, dashes) = styles(c, &colors);
     let area = frame::title_area(root, &c.title, sc)?;
+    // the strip takes a band at the bottom, under the x axis title
+    let strip_h = sc.px(STRIP_ROW * c.strip.len() as f64);
+    let (area, strip_top) = if strip_h > 0 {
+        let h = area.dim_in_pixel().1 as i32;
+        let top = area.get_base_pixel().1 + h - strip_h;
+        (area.split_vertically(h - strip_h).0, Some(top))
+    } else {
+        (area, None)
+    };
     let legend_w = legend::panel_width(&entries, sc)?;
     let (plot_area, side) = if legend_w > 0.0 {
         let w = area.dim_in_pixel().0 as i32;
@@ -314,6 +361,9 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         frame::note(&chart, &xa, &ya, "no finite data", sc)?;
     }
     frame::border(&chart, &xa, &ya, sc)?;
+    if let Some(top) = strip_top {
+        draw_strip(root, &chart, c, &xa, top, sc)?;
+    }
     if let Some(side) = side {
         let rows = chart.plotting_area().get_pixel_range().1;
         let x0 = side.get_pixel_range().0.start;

@@ -22,6 +22,7 @@ pub use meta::{read_svg_meta, SvgMeta};
 pub use render::{render_png, render_svg, write_figure, PNG_SCALE};
 pub use style::PALETTE;
 
+
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SeriesKind {
@@ -105,6 +106,24 @@ pub struct Chart {
     pub log_y: bool,
     /// One unit in x is as long on screen as one unit in y (profiles, polar plots in x–y).
     pub equal_aspect: bool,
+    /// Rows of text under the x axis, one value per x position (the operating point of
+    /// each step of a schedule: rpm, throttle). Empty = none.
+    pub strip: Vec<StripRow>,
+}
+
+/// One row of a [`Chart`]'s strip: a label (with unit) and a text at each x position.
+/// A text that would overlap its left neighbour is left out, so dense axes stay legible.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StripRow {
+    pub label: String,
+    pub x: Vec<f64>,
+    pub text: Vec<String>,
+}
+
+impl StripRow {
+    pub fn new(label: impl Into<String>, x: Vec<f64>, text: Vec<String>) -> Self {
+        StripRow { label: label.into(), x, text }
+    }
 }
 
 impl Chart {
@@ -120,7 +139,13 @@ impl Chart {
             log_x: false,
             log_y: false,
             equal_aspect: false,
+            strip: Vec::new(),
         }
+    }
+    /// Add a row of text under the x axis (see [`StripRow`]).
+    pub fn strip_row(mut self, r: StripRow) -> Self {
+        self.strip.push(r);
+        self
     }
     pub fn series(mut self, s: Series) -> Self {
         self.series.push(s);
@@ -305,7 +330,7 @@ impl Figure {
     /// Canvas size in SVG pixels.
     pub fn size(&self) -> (u32, u32) {
         match self {
-            Figure::Chart(_) => (800, 500),
+            Figure::Chart(c) => (800, 500 + (chart::STRIP_ROW * c.strip.len() as f64).round() as u32),
             Figure::Heatmap(_) => (800, 560),
             Figure::Bars(_) => (800, 480),
             Figure::TriMap(_) => (800, 560),

@@ -100,6 +100,8 @@ tbody tr:nth-child(even) { background: #fafbfc; }
 .note { color: var(--muted); font-size: 0.88rem; margin: 0.2rem 0 0.8rem; }
 .warnings { background: var(--warn-bg); border-left: 4px solid var(--warn-line); padding: 0.5rem 1rem; border-radius: 4px; margin: 0.6rem 0 1rem; }
 .warnings ul { margin: 0.3rem 0; padding-left: 1.2rem; }
+.unit { font-weight: normal; font-size: 0.82em; }
+table.results th[scope=row] { text-align: left; }
 .ok { color: #00795a; }
 figure { margin: 1.2rem 0 2rem; }
 figure .plot { border: 1px solid var(--line); border-radius: 6px; padding: 0.4rem; background: #fff; text-align: center; }

@@ -4,6 +4,7 @@
 
 mod error;
 mod html;
+mod lead;
 mod scan;
 mod summary;
 mod table;
@@ -11,6 +12,7 @@ mod table;
 use std::path::{Path, PathBuf};
 
 pub use error::ReportError;
+pub use lead::ResultsTable;
 
 use html::{anchor, base64, esc, CSS};
 use scan::Folder;
@@ -29,11 +31,19 @@ pub struct ReportOptions<'a> {
     /// At most this many figures are embedded (a study with hundreds of runs would make a
     /// page no browser opens comfortably); the rest are listed as links, with a warning.
     pub max_figures: usize,
+    /// Tables the page opens with, before any figure (a study's results, one row per variant).
+    pub results: Vec<ResultsTable>,
+    /// Figure files of the root folder (`"torque.svg"`) shown first, in this order, under
+    /// "Key figures", right after the results.
+    pub headline: Vec<String>,
+    /// Headings for the root folder's other figures: (heading, files). Figures in no group
+    /// come last, under "More figures".
+    pub groups: Vec<(String, Vec<String>)>,
 }
 
 impl<'a> ReportOptions<'a> {
     pub fn new(version: &'a str) -> Self {
-        ReportOptions { version, title: None, max_table_rows: 25, max_figures: 300 }
+        ReportOptions { version, title: None, max_table_rows: 25, max_figures: 300, results: Vec::new(), headline: Vec::new(), groups: Vec::new() }
     }
 }
 
@@ -58,6 +68,8 @@ struct Fig {
     /// A PNG of the same figure next to the SVG (`--png`), linked from the caption.
     png: Option<String>,
     body: String,
+    /// The heading it is shown under.
+    group: String,
 }
 
 /// One folder's content, read and rendered.
@@ -99,8 +111,27 @@ fn embeddable_svg(text: &str) -> Result<String, &'static str> {
     Ok(s.trim_end().to_string())
 }
 
+const KEY_FIGURES: &str = "Key figures";
+
+/// Where a root-folder figure goes: its heading and its rank (headline first, then the
+/// groups in order, then the rest).
+fn placement(file: &str, opts: &ReportOptions) -> (usize, String) {
+    if let Some(i) = opts.headline.iter().position(|h| h == file) {
+        return (i, KEY_FIGURES.into());
+    }
+    if let Some(g) = opts.groups.iter().position(|(_, files)| files.iter().any(|f| f == file)) {
+        return (1000 + g, opts.groups[g].0.clone());
+    }
+    let rest = if opts.headline.is_empty() && opts.groups.is_empty() { "Figures" } else { "More figures" };
+    (usize::MAX, rest.into())
+}
+
 fn read_section(root: &Path, f: &Folder, opts: &ReportOptions, next_fig: &mut usize) -> Section {
     let name = rel_str(&f.rel);
+    let is_root = name.is_empty();
+    let group_of = |file: &str| if is_root { placement(file, opts) } else { (usize::MAX, "Figures".to_string()) };
+    let mut svgs = f.svgs.clone();
+    svgs.sort_by_key(|p| group_of(&rel_str(p)).0);
     let mut s = Section {
         id: if name.is_empty() { "results".into() } else { format!("f-{}", anchor(&name)) },
         heading: if name.is_empty() { "Results".into() } else { name.clone() },
@@ -148,7 +179,7 @@ fn read_section(root: &Path, f: &Folder, opts: &ReportOptions, next_fig: &mut us
         s.config = read(p, &mut s.warnings);
     }
     let mut skipped = Vec::new();
-    for p in &f.svgs {
+    for p in &svgs {
         if *next_fig >= opts.max_figures {
             skipped.push(rel_str(p));
             continue;
@@ -166,6 +197,7 @@ fn read_section(root: &Path, f: &Folder, opts: &ReportOptions, next_fig: &mut us
                     file: rel_str(p),
                     png: root.join(p).with_extension("png").is_file().then(|| rel_str(&p.with_extension("png"))),
                     body,
+                    group: group_of(&rel_str(p)).1,
                 });
             }
             Err(why) => s.warnings.push(format!("figure {} not embedded: {why}", rel_str(p))),
@@ -187,6 +219,7 @@ fn read_section(root: &Path, f: &Folder, opts: &ReportOptions, next_fig: &mut us
                     caption: String::new(),
                     png: None,
                     body: format!("<img alt=\"{}\" src=\"data:image/png;base64,{}\">", esc(&file), base64(&bytes)),
+                    group: group_of(&file).1,
                     file,
                 });
             }
@@ -211,17 +244,52 @@ fn read_section(root: &Path, f: &Folder, opts: &ReportOptions, next_fig: &mut us
     s
 }
 
-fn section_html(s: &Section, out: &mut String) {
+fn figure_html(f: &Fig, out: &mut String) {
+    out.push_str(&format!("<figure id=\"{}\">\n<div class=\"plot\">\n{}\n</div>\n<figcaption><strong>Figure {}.</strong> {}", f.id, f.body, f.number, esc(&f.title)));
+    if !f.caption.is_empty() {
+        out.push_str(&format!(" — {}", esc(&f.caption)));
+    }
+    match &f.png {
+        Some(png) => out.push_str(&format!(
+            " <span class=\"file\">(<a href=\"{0}\">{0}</a>, <a href=\"{1}\">{1}</a>)</span></figcaption>\n</figure>\n",
+            esc(&f.file),
+            esc(png)
+        )),
+        None => out.push_str(&format!(" <span class=\"file\">(<a href=\"{0}\">{0}</a>)</span></figcaption>\n</figure>\n", esc(&f.file))),
+    }
+}
+
+/// One folder's section. `lead` = the page opened with this folder's results and key
+/// figures: they are not repeated, and its summary comes after its figures.
+fn section_html(s: &Section, lead: bool, out: &mut String) {
     out.push_str(&format!("<section id=\"{}\">\n<h2>{}</h2>\n", s.id, esc(&s.heading)));
     if !s.warnings.is_empty() {
-        out.push_str("<div class=\"warnings\"><strong>Warnings</strong><ul>");
-        for w in &s.warnings {
-            out.push_str(&format!("<li>{}</li>", esc(w)));
-        }
-        out.push_str("</ul></div>\n");
+        let n = s.warnings.len();
+        out.push_str(&format!(
+            "<p class=\"warnings\"><strong>{n} warning{}</strong> from this folder: listed under <a href=\"#warnings\">All warnings</a>.</p>\n",
+            if n == 1 { "" } else { "s" }
+        ));
     }
-    if let Some((_, h)) = &s.summary {
-        out.push_str(&format!("<h3 id=\"{}-summary\">Headline numbers</h3>\n{h}\n", s.id));
+    let summary = |out: &mut String| {
+        if let Some((_, h)) = &s.summary {
+            let heading = if lead { "All numbers of summary.json" } else { "Headline numbers" };
+            out.push_str(&format!("<h3 id=\"{}-summary\">{heading}</h3>\n{h}\n", s.id));
+        }
+    };
+    if !lead {
+        summary(out);
+    }
+    let mut current: Option<&str> = None;
+    for f in s.figures.iter().filter(|f| !(lead && f.group == KEY_FIGURES)) {
+        if current != Some(f.group.as_str()) {
+            let id = if current.is_none() { format!("{}-figures", s.id) } else { format!("{}-{}", s.id, anchor(&f.group)) };
+            out.push_str(&format!("<h3 id=\"{id}\">{}</h3>\n", esc(&f.group)));
+            current = Some(f.group.as_str());
+        }
+        figure_html(f, out);
+    }
+    if lead {
+        summary(out);
     }
     if let Some(cfg) = &s.config {
         let lines = cfg.lines().count();
@@ -231,23 +299,6 @@ fn section_html(s: &Section, out: &mut String) {
             s.id,
             esc(cfg)
         ));
-    }
-    if !s.figures.is_empty() {
-        out.push_str(&format!("<h3 id=\"{}-figures\">Figures</h3>\n", s.id));
-        for f in &s.figures {
-            out.push_str(&format!("<figure id=\"{}\">\n<div class=\"plot\">\n{}\n</div>\n<figcaption><strong>Figure {}.</strong> {}", f.id, f.body, f.number, esc(&f.title)));
-            if !f.caption.is_empty() {
-                out.push_str(&format!(" — {}", esc(&f.caption)));
-            }
-            match &f.png {
-                Some(png) => out.push_str(&format!(
-                    " <span class=\"file\">(<a href=\"{0}\">{0}</a>, <a href=\"{1}\">{1}</a>)</span></figcaption>\n</figure>\n",
-                    esc(&f.file),
-                    esc(png)
-                )),
-                None => out.push_str(&format!(" <span class=\"file\">(<a href=\"{0}\">{0}</a>)</span></figcaption>\n</figure>\n", esc(&f.file))),
-            }
-        }
     }
     if !s.tables.is_empty() {
         out.push_str(&format!("<h3 id=\"{}-tables\">Tables</h3>\n", s.id));
@@ -281,7 +332,8 @@ pub fn render_report(dir: &Path, opts: &ReportOptions) -> Result<String, ReportE
     let title = opts.title.map_or_else(|| format!("ringlab report — {folder_name}"), str::to_string);
     let n_fig: usize = sections.iter().map(|s| s.figures.len()).sum();
     let n_tab: usize = sections.iter().map(|s| s.tables.len()).sum();
-    let n_warn: usize = sections.iter().map(|s| s.warnings.len()).sum();
+    let warnings = lead::distinct(sections.iter().flat_map(|s| s.warnings.iter().map(move |w| (s.id.as_str(), s.heading.as_str(), w.as_str()))));
+    let n_warn = warnings.len();
 
     let mut out = String::with_capacity(1 << 20);
     out.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
@@ -290,14 +342,33 @@ pub fn render_report(dir: &Path, opts: &ReportOptions) -> Result<String, ReportE
     out.push_str(&format!("<meta name=\"generator\" content=\"ringlab {}\">\n<title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>\n", esc(opts.version), esc(&title)));
     out.push_str(&format!("<header>\n<h1>{}</h1>\n<div class=\"meta\"><span>ringlab {}</span><span>folder <code>{}</code></span><span>{n_fig} figures</span><span>{n_tab} tables</span>", esc(&title), esc(opts.version), esc(&folder_name)));
     if n_warn > 0 {
-        out.push_str(&format!("<span><a href=\"#warnings\">{n_warn} warnings</a></span>"));
+        out.push_str(&format!("<span><a href=\"#warnings\">{n_warn} warning{}</a></span>", if n_warn == 1 { "" } else { "s" }));
     } else {
         out.push_str("<span class=\"ok\">no warnings</span>");
     }
     out.push_str("</div>\n</header>\n<main>\n");
 
+    // the page opens with what the study was run for: its results, then its key figures
+    let lead_section = sections.iter().position(|s| s.id == "results" && (!opts.results.is_empty() || s.figures.iter().any(|f| f.group == KEY_FIGURES)));
+    if !opts.results.is_empty() {
+        out.push_str(&lead::results_html(&opts.results));
+    }
+    if let Some(i) = lead_section {
+        let key: Vec<&Fig> = sections[i].figures.iter().filter(|f| f.group == KEY_FIGURES).collect();
+        if !key.is_empty() {
+            out.push_str(&format!("<section id=\"key-figures\">\n<h2>{KEY_FIGURES}</h2>\n"));
+            for f in key {
+                figure_html(f, &mut out);
+            }
+            out.push_str("</section>\n");
+        }
+    }
+
     // table of contents
     out.push_str("<nav class=\"toc\"><strong>Contents</strong><ul>");
+    if !opts.results.is_empty() {
+        out.push_str("<li><a href=\"#results-table\">Results</a></li>");
+    }
     // sub-folders are usually variants of one study: compare their headline numbers
     let with_summary: Vec<&Section> = sections
         .iter()
@@ -336,15 +407,15 @@ pub fn render_report(dir: &Path, opts: &ReportOptions) -> Result<String, ReportE
     }
     if n_warn > 0 {
         out.push_str("<section id=\"warnings\">\n<h2>All warnings</h2>\n<div class=\"warnings\"><ul>");
-        for s in &sections {
-            for w in &s.warnings {
-                out.push_str(&format!("<li><a href=\"#{}\">{}</a>: {}</li>", s.id, esc(&s.heading), esc(w)));
-            }
+        for (w, from, n) in &warnings {
+            let links: Vec<String> = from.iter().map(|(id, h)| format!("<a href=\"#{id}\">{}</a>", esc(h))).collect();
+            let times = if *n > 1 { format!(" <span class=\"note\">({n} times)</span>") } else { String::new() };
+            out.push_str(&format!("<li>{}: {}{times}</li>", links.join(", "), esc(w)));
         }
         out.push_str("</ul></div>\n</section>\n");
     }
-    for s in &sections {
-        section_html(s, &mut out);
+    for (i, s) in sections.iter().enumerate() {
+        section_html(s, lead_section == Some(i), &mut out);
     }
     out.push_str(&format!(
         "</main>\n<footer>Generated by ringlab {} from <code>{}</code>. Self-contained: nothing is loaded from elsewhere.</footer>\n</body>\n</html>\n",
