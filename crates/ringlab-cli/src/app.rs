@@ -43,6 +43,8 @@ pub enum Command {
     Dyno(commands::dyno::DynoArgs),
     /// Ring rotation angle from a scratch arc measured on the ring flank
     Scratch(commands::scratch::ScratchArgs),
+    /// Overlay finished `ringlab run` folders: plots, differences from the first, comparison.csv, report
+    Compare(commands::compare::CompareArgs),
     /// Build a self-contained report.html from any output folder
     Report(commands::report::ReportArgs),
     /// List built-in presets or print one as a commented TOML file
@@ -64,6 +66,7 @@ pub fn dispatch(command: &Command) -> Result<(), CliError> {
         Command::Grr(a) => commands::grr::run(a),
         Command::Dyno(a) => commands::dyno::run(a),
         Command::Scratch(a) => commands::scratch::run(a),
+        Command::Compare(a) => commands::compare::run(a),
         Command::Report(a) => commands::report::run(a),
         Command::Preset(c) => commands::preset::run(c),
     }

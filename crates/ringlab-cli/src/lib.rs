@@ -12,7 +12,8 @@
 //! - [`summary_table`]: what a study prints without `--json` (tables per variant, row);
 //! - [`files`], [`input`]: reading what the user names (size-limited), presets and configs;
 //! - [`stdout`]: printing that fails with an error instead of a panic;
-//! - [`out_folder`]: the numbered default output folder of a study.
+//! - [`out_folder`]: the numbered default output folder of a study;
+//! - [`runs`]: reading a finished `ringlab run` folder back (plots, `ringlab compare`).
 
 pub mod app;
 pub mod commands;
@@ -24,6 +25,7 @@ pub mod input;
 pub mod out_folder;
 pub mod plots;
 pub mod resume;
+pub mod runs;
 pub mod runout;
 pub mod stdout;
 pub mod summary_table;

@@ -142,14 +142,6 @@ pub fn write_variant_tables(dir: &OutputDir, s: &RunInState, measured: Option<&M
     Ok(())
 }
 
-fn col(s: &RunInState, f: impl Fn(&ringlab_core::study::runin::StepRow) -> f64) -> Vec<f64> {
-    s.steps.iter().map(f).collect()
-}
-
-fn step_x(s: &RunInState) -> Vec<f64> {
-    s.steps.iter().map(|r| r.step as f64).collect()
-}
-
 /// Plots of one variant (its own folder).
 pub fn variant_plots(dir: &OutputDir, s: &RunInState, png: bool) -> Result<(), CliError> {
     if !s.rotation_trace.is_empty() {
@@ -162,7 +154,7 @@ pub fn variant_plots(dir: &OutputDir, s: &RunInState, png: bool) -> Result<(), C
         write_figure(dir, "rotation_trace", &Figure::Chart(c), png)?;
     }
     let x: Vec<f64> = s.history.iter().map(|h| h.time_min).collect();
-    let c = Chart::new("Wear growth", "time (min)", "wear depth (um)")
+    let c = Chart::new("Wear growth", "time (min)", "wear depth (µm)")
         .series(Series::line("top ring face", x.clone(), s.history.iter().map(|h| h.top_wear_um).collect()))
         .series(Series::line("liner", x.clone(), s.history.iter().map(|h| h.liner_wear_um).collect()))
         .caption("Largest local wear depth of the top-ring face and of the liner at each wear update.");
@@ -170,36 +162,11 @@ pub fn variant_plots(dir: &OutputDir, s: &RunInState, png: bool) -> Result<(), C
     Ok(())
 }
 
-/// Overlay plots over the schedule, one line per variant (and measured, when given).
+/// Overlay plots over the schedule, one line per variant (and measured, when given), and
+/// the difference plots: drawn from the variants' `steps.csv` (crate::plots::runin).
 pub fn overlay_plots(out: &OutputDir, done: &[VariantRun], measured: Option<&MeasuredSteps>, png: bool) -> Result<(), CliError> {
-    type Getter = fn(&ringlab_core::study::runin::StepRow) -> f64;
-    let plots: [(&str, &str, &str, Getter, &str); 8] = [
-        ("torque", "Brake torque over the schedule", "brake torque (Nm)", |r| r.brake_torque_nm, "Mean brake torque of each running-in step."),
-        ("coolant", "Coolant temperature", "coolant (degC)", |r| r.coolant_degc, "Coolant temperature at the end of each step (thermostat and radiator model)."),
-        ("friction_power", "Ring-pack friction power", "friction power (W)", |r| r.ring_friction_power_w, "Mean friction power of the three rings in each step."),
-        ("blowby", "Blow-by", "blow-by (L/min at 20 degC, 1 atm)", |r| r.blowby_l_per_min, "Mean blow-by into the crankcase in each step."),
-        ("top_wear", "Top-ring face wear", "wear depth (um)", |r| r.top_wear_um, "Largest local wear depth of the top-ring face after each step."),
-        ("liner_wear", "Liner wear", "wear depth (um)", |r| r.liner_wear_um, "Largest liner wear depth along the stroke after each step."),
-        ("roughness", "Top-ring face roughness", "sigma (um)", |r| r.top_sigma_um, "RMS roughness of the top-ring face, decaying with worn depth."),
-        ("top_h_min", "Smallest top-ring film", "h_min (um)", |r| r.top_h_min_um, "Smallest minimum film thickness under the top ring in each step."),
-    ];
-    for (stem, title, ylab, get, caption) in plots {
-        let mut c = Chart::new(title, "step", ylab).caption(caption);
-        for r in done {
-            c = c.series(Series::line_points(r.name.clone(), step_x(&r.state), col(&r.state, get)));
-        }
-        if let Some(m) = measured {
-            let vals = match stem {
-                "torque" => Some(&m.torque_nm),
-                "coolant" => Some(&m.coolant_degc),
-                _ => None,
-            };
-            if let Some(v) = vals {
-                let pts: Vec<(f64, f64)> = v.iter().enumerate().filter_map(|(i, x)| x.map(|y| ((i + 1) as f64, y))).collect();
-                c = c.series(Series::points("measured", pts.iter().map(|p| p.0).collect(), pts.iter().map(|p| p.1).collect()));
-            }
-        }
-        write_figure(out, stem, &Figure::Chart(c), png)?;
-    }
-    Ok(())
+    let names: Vec<String> = done.iter().map(|r| r.name.clone()).collect();
+    let variants = crate::runs::read_variants(out.path(), &names)?;
+    let spread = measured.and_then(|_| crate::plots::runin::measured_spread(out.path()));
+    crate::plots::runin::schedule_plots(out, &variants, spread.as_ref(), png)
 }

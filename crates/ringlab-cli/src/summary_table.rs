@@ -34,7 +34,7 @@ const RUN_PERFORMANCE: TableSpec = TableSpec {
         col("torque max", "Nm", "torque_max_Nm"),
         col("torque std", "Nm", "torque_std_Nm"),
         col("ring friction", "W (mean)", "ring_friction_power_mean_W"),
-        col("coolant", "degC (mean)", "coolant_mean_degC"),
+        col("coolant", "°C (mean)", "coolant_mean_degC"),
         col("blow-by", "L/min (mean)", "blowby_mean_L_per_min"),
     ],
 };
@@ -42,10 +42,10 @@ const RUN_PERFORMANCE: TableSpec = TableSpec {
 const RUN_WEAR: TableSpec = TableSpec {
     title: "wear at the end",
     cols: &[
-        col("top wear", "um", "top_wear_final_um"),
-        col("liner wear", "um", "liner_wear_final_um"),
-        col("top sigma", "um", "top_sigma_final_um"),
-        col("coating left", "um (min)", "coating_left_min_um"),
+        col("top wear", "µm", "top_wear_final_um"),
+        col("liner wear", "µm", "liner_wear_final_um"),
+        col("top sigma", "µm", "top_sigma_final_um"),
+        col("coating left", "µm (min)", "coating_left_min_um"),
     ],
 };
 
@@ -77,8 +77,8 @@ const RUN_SOLVER: TableSpec = TableSpec {
 const THERMAL: TableSpec = TableSpec {
     title: "coated top ring heated over the schedule, per substrate",
     cols: &[
-        col("face u_r max", "um", "face_u_r_max_um"),
-        col("back u_r max", "um", "back_u_r_max_um"),
+        col("face u_r max", "µm", "face_u_r_max_um"),
+        col("back u_r max", "µm", "back_u_r_max_um"),
         col("coating VM max", "MPa", "coating_von_mises_max_MPa"),
         col("interface shear", "MPa (max)", "interface_shear_max_MPa"),
         col("restraint face", "% (hottest)", "restraint_face_pct_at_hottest"),
@@ -121,6 +121,26 @@ fn is_diagnostic(key: &str) -> bool {
     EXACT.contains(&key) || key.starts_with("coupling_") || key.ends_with("_residual") || key.ends_with("_film_cycles") || key.ends_with("_cycles")
 }
 
+/// The engineering tables of a `ringlab run` summary (one row per variant), as the report
+/// shows them first: the same columns and numbers as the terminal, without the solver block.
+pub fn run_results(summary: &Value) -> Vec<ringlab_report::ResultsTable> {
+    let Some(Value::Object(v)) = summary.get("variants") else { return Vec::new() };
+    let rows: Vec<(String, &Map<String, Value>)> = v.iter().filter_map(|(k, r)| r.as_object().map(|r| (k.clone(), r))).collect();
+    let mut specs = vec![&RUN_PERFORMANCE, &RUN_WEAR, &RUN_ROTATION];
+    if rows.iter().any(|(_, r)| RUN_MEASURED.cols.iter().any(|c| r.contains_key(c.key))) {
+        specs.push(&RUN_MEASURED);
+    }
+    specs
+        .into_iter()
+        .map(|spec| ringlab_report::ResultsTable {
+            title: spec.title.to_string(),
+            first: "variant".into(),
+            columns: spec.cols.iter().map(|c| (c.title.to_string(), c.unit.to_string())).collect(),
+            rows: rows.iter().map(|(n, r)| (n.clone(), spec.cols.iter().map(|c| r.get(c.key).map_or_else(|| "-".to_string(), cell)).collect())).collect(),
+        })
+        .collect()
+}
+
 /// The text printed for a summary object (no trailing folder line).
 pub fn render(summary: &Value) -> String {
     let Value::Object(m) = summary else {
@@ -131,7 +151,7 @@ pub fn render(summary: &Value) -> String {
     // which nested members become tables; the rest of the object is listed flat
     let mut tabled: Vec<&str> = Vec::new();
     match study {
-        "run" => {
+        "run" | "compare" => {
             if let Some(Value::Object(v)) = m.get("variants") {
                 let rows: Vec<(String, &Map<String, Value>)> = v.iter().filter_map(|(k, r)| r.as_object().map(|r| (k.clone(), r))).collect();
                 table(&mut out, "variant", &rows, &RUN_PERFORMANCE);

@@ -1,6 +1,7 @@
 //! One module per subcommand: its arguments and how it calls the study.
 
 pub mod chamfer;
+pub mod compare;
 pub mod conform;
 pub mod cycle;
 pub mod doe;

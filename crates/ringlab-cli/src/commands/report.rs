@@ -31,7 +31,21 @@ pub fn build_report(dir: &std::path::Path) -> Result<PathBuf, CliError> {
     let mut opts = ringlab_report::ReportOptions::new(env!("CARGO_PKG_VERSION"));
     let title = study_title(dir);
     opts.title = title.as_deref();
+    lead(dir, &mut opts);
     Ok(ringlab_report::build_report(dir, &opts)?)
+}
+
+/// What the page of a running-in study (`run`, `compare`) opens with: its results tables
+/// (the terminal's, from `summary.json`), its three key figures, and headings for the rest.
+fn lead(dir: &std::path::Path, opts: &mut ringlab_report::ReportOptions) {
+    let Some(summary) = crate::files::read_text(&dir.join("summary.json")).ok().and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok()) else { return };
+    let study = summary.get("study").and_then(serde_json::Value::as_str).unwrap_or("");
+    if study != "run" && study != "compare" {
+        return;
+    }
+    opts.results = crate::summary_table::run_results(&summary);
+    opts.headline = crate::plots::runin::HEADLINE.iter().map(|s| s.to_string()).collect();
+    opts.groups = crate::plots::runin::GROUPS.iter().map(|(h, files)| (h.to_string(), files.iter().map(|f| f.to_string()).collect())).collect();
 }
 
 /// The page heading of a study's folder: the study named in its `summary.json`, described
@@ -40,6 +54,9 @@ fn study_title(dir: &std::path::Path) -> Option<String> {
     let text = crate::files::read_text(&dir.join("summary.json")).ok()?;
     let summary: serde_json::Value = serde_json::from_str(&text).ok()?;
     let name = summary.get("study")?.as_str()?;
+    if name == "compare" {
+        return Some("ringlab report — comparison of finished running-in runs".to_string());
+    }
     let study = ringlab_core::study::study(name).ok()?;
     let folder = dir.canonicalize().ok().and_then(|p| p.file_name().map(|n| n.to_string_lossy().to_string())).unwrap_or_else(|| dir.display().to_string());
     Some(format!("ringlab report — {folder}: {name} ({})", study.about()))

@@ -6,10 +6,11 @@ pub mod conform;
 pub mod doe;
 pub mod fem;
 pub mod metrology;
+pub mod runin;
 pub mod thin;
 
 use crate::error::CliError;
-use ringlab_common::{OutputDir, Table};
+use ringlab_common::{Cell, OutputDir, Table};
 use ringlab_report::{write_figure, Chart, Figure, Series};
 
 /// One chart of `y` columns against column `x`; `None` when none of the columns exist.
@@ -28,33 +29,66 @@ pub fn table_chart(t: &Table, x: &str, ys: &[(&str, &str)], title: &str, x_label
 
 fn put(out: &OutputDir, stem: &str, chart: Option<Chart>, png: bool) -> Result<(), CliError> {
     if let Some(c) = chart {
-        write_figure(out, stem, &Figure::Chart(c), png)?;
+        // every cycle plot runs from -360 to 360 deg around firing TDC (see around_firing_tdc)
+        write_figure(out, stem, &Figure::Chart(c.x_range(-360.0, 360.0)), png)?;
     }
     Ok(())
+}
+
+/// The cycle table with its crank angle shifted to -360 … 360 deg around firing TDC: the
+/// rows at 360 … 720 deg come first as -360 … 0, so combustion is not split across the
+/// ends of the plot; the first row (the cycle is periodic) is repeated at +360 to close it.
+/// cycle.csv itself keeps 0 … 720 (docs/outputs.md).
+pub fn around_firing_tdc(t: &Table, x: &str) -> Table {
+    let Some(i) = t.columns.iter().position(|c| c == x) else { return t.clone() };
+    let Some(xs) = t.column(x) else { return t.clone() };
+    let shifted: Vec<f64> = xs.iter().map(|a| if *a >= 360.0 { a - 720.0 } else { *a }).collect();
+    let mut order: Vec<usize> = (0..t.rows.len()).collect();
+    order.sort_by(|a, b| shifted[*a].total_cmp(&shifted[*b]));
+    let mut out = Table::new(t.columns.clone());
+    for k in &order {
+        let mut row = t.rows[*k].clone();
+        row[i] = Cell::from(shifted[*k]);
+        out.push(row);
+    }
+    if let Some(first) = order.first() {
+        if shifted[*first] <= -360.0 {
+            let mut row = t.rows[*first].clone();
+            row[i] = Cell::from(360.0);
+            out.push(row);
+        }
+    }
+    out
 }
 
 /// Plots of `ringlab cycle` over crank angle.
 pub fn cycle_plots(out: &OutputDir, t: &Table, png: bool) -> Result<(), CliError> {
     let x = "crank_deg";
-    let xl = "crank angle (deg)";
+    let t = &around_firing_tdc(t, x);
+    let xl = "crank angle from firing TDC (°)";
     put(
         out,
         "pressures",
+        table_chart(t, x, &[("cylinder_pressure_bar", "cylinder")], "Cylinder pressure", xl, "pressure (bar)", "Gas pressure in the combustion chamber over the cycle, -360 to 360° around firing TDC (0)."),
+        png,
+    )?;
+    put(
+        out,
+        "land_pressures",
         table_chart(
             t,
             x,
             &[
-                ("cylinder_pressure_bar", "cylinder"),
                 ("p_top_land_bar", "top land"),
                 ("p_behind_top_bar", "behind top ring"),
                 ("p_second_land_bar", "second land"),
                 ("p_behind_second_bar", "behind second ring"),
                 ("p_third_land_bar", "third land"),
             ],
-            "Cylinder and ring-pack pressures",
+            "Ring-pack pressures",
             xl,
             "pressure (bar)",
-            "Gas pressure in the chamber and the ring-pack volumes over the 720 deg cycle (0 = firing TDC).",
+            "Gas pressure in the ring-pack volumes (lands and the grooves behind the rings), on their own axis: the cylinder pressure is in pressures.svg.",
         ),
         png,
     )?;
@@ -80,11 +114,11 @@ pub fn cycle_plots(out: &OutputDir, t: &Table, png: bool) -> Result<(), CliError
         table_chart(t, x, &[("side_thrust_N", "side thrust")], "Piston side thrust", xl, "side thrust (N)", "Side force of the piston on the liner; its sign sets the piston tilt."),
         png,
     )?;
-    put(out, "piston_tilt", table_chart(t, x, &[("piston_tilt_deg", "tilt")], "Piston tilt", xl, "tilt (deg)", "Piston tilt following the side thrust, changing side smoothly at reversals."), png)?;
+    put(out, "piston_tilt", table_chart(t, x, &[("piston_tilt_deg", "tilt")], "Piston tilt", xl, "tilt (°)", "Piston tilt following the side thrust, changing side smoothly at reversals."), png)?;
     put(
         out,
         "film_thickness",
-        table_chart(t, x, &[("top_h_min_um", "top ring"), ("second_h_min_um", "second ring"), ("oil_h_min_um", "oil ring")], "Minimum oil film thickness", xl, "h_min (um)", "Minimum film thickness under each ring over the cycle."),
+        table_chart(t, x, &[("top_h_min_um", "top ring"), ("second_h_min_um", "second ring"), ("oil_h_min_um", "oil ring")], "Minimum oil film thickness", xl, "h_min (µm)", "Minimum film thickness under each ring over the cycle."),
         png,
     )?;
     put(
@@ -110,7 +144,7 @@ pub fn cycle_plots(out: &OutputDir, t: &Table, png: bool) -> Result<(), CliError
     put(
         out,
         "ring_lift",
-        table_chart(t, x, &[("top_lift_um", "top ring"), ("second_lift_um", "second ring")], "Ring lift in the groove", xl, "lift from the lower flank (um)", "Axial position of each ring between its groove flanks."),
+        table_chart(t, x, &[("top_lift_um", "top ring"), ("second_lift_um", "second ring")], "Ring lift in the groove", xl, "lift from the lower flank (µm)", "Axial position of each ring between its groove flanks."),
         png,
     )?;
     put(out, "blowby", table_chart(t, x, &[("blowby_g_per_s", "blow-by")], "Blow-by into the crankcase", xl, "mass flow (g/s)", "Gas flow from the third land into the crankcase."), png)?;

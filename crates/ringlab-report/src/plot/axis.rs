@@ -123,6 +123,16 @@ impl Axis {
         Axis { lo, hi, log, major: multiples(lo, hi, step), minor: Vec::new(), step }
     }
 
+    /// The same linear axis with ticks on whole numbers only (step ≥ 1): steps of a
+    /// schedule, counts.
+    pub fn whole(&self) -> Axis {
+        if self.log || self.step >= 1.0 || self.step.is_nan() {
+            return self.clone();
+        }
+        let step = if self.step <= 0.0 { 1.0 } else { (self.step.ceil()).max(1.0) };
+        Axis { major: multiples(self.lo, self.hi, step), minor: Vec::new(), step, ..self.clone() }
+    }
+
     /// For equal-aspect plots: both linear axes with the larger of their two steps, so the
     /// grid is made of squares.
     pub fn same_step(x: &Axis, y: &Axis) -> (Axis, Axis) {

@@ -228,11 +228,11 @@ fn draw_strip<DB: DrawingBackend>(
     sc: Scale,
 ) -> Result<(), PlotError> {
     use plotters::style::text_anchor::{HPos, Pos, VPos};
-    let left = chart.plotting_area().get_pixel_range().0.start;
     for (k, row) in c.strip.iter().enumerate() {
         let yc = band_top + sc.px(STRIP_ROW * (k as f64 + 0.5));
-        let label = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Right, VPos::Center));
-        root.draw(&Text::new(row.label.clone(), (left - sc.px(8.0), yc), label)).map_err(draw_err)?;
+        // row labels at the figure's left edge, clear of the first value under the axis
+        let label = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Left, VPos::Center));
+        root.draw(&Text::new(row.label.clone(), (sc.px(8.0), yc), label)).map_err(draw_err)?;
         let style = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Center, VPos::Center));
         let mut right_edge = i32::MIN;
         for (x, t) in row.x.iter().zip(&row.text) {
@@ -310,6 +310,9 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         let mut xa = Axis::new(xr.0, xr.1, c.log_x, nx, angle_x);
         if c.x_range.is_none() && !c.equal_aspect {
             xa = xa.snapped(0.02, nx, angle_x);
+        }
+        if c.whole_x {
+            xa = xa.whole();
         }
         Ok((xa, ya))
     };

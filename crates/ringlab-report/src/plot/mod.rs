@@ -109,6 +109,8 @@ pub struct Chart {
     /// Rows of text under the x axis, one value per x position (the operating point of
     /// each step of a schedule: rpm, throttle). Empty = none.
     pub strip: Vec<StripRow>,
+    /// x ticks on whole numbers only (schedule steps).
+    pub whole_x: bool,
 }
 
 /// One row of a [`Chart`]'s strip: a label (with unit) and a text at each x position.
@@ -140,7 +142,13 @@ impl Chart {
             log_y: false,
             equal_aspect: false,
             strip: Vec::new(),
+            whole_x: false,
         }
+    }
+    /// Ticks of the x axis on whole numbers only (schedule steps, counts).
+    pub fn whole_x(mut self) -> Self {
+        self.whole_x = true;
+        self
     }
     /// Add a row of text under the x axis (see [`StripRow`]).
     pub fn strip_row(mut self, r: StripRow) -> Self {

@@ -19,7 +19,7 @@ pub struct ResultsTable {
 
 /// The results tables as HTML.
 pub fn results_html(tables: &[ResultsTable]) -> String {
-    let mut out = String::from("<section id=\"results-table\">\n<h2>Results</h2>\n");
+    let mut out = String::from("<section id=\"results-table\">\n<h2>Results per variant</h2>\n");
     for t in tables {
         out.push_str(&format!("<h3>{}</h3>\n<div class=\"table-wrap\"><table class=\"results\"><thead><tr><th>{}</th>", esc(&t.title), esc(&t.first)));
         for (q, u) in &t.columns {

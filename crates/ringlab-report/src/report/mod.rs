@@ -367,7 +367,7 @@ pub fn render_report(dir: &Path, opts: &ReportOptions) -> Result<String, ReportE
     // table of contents
     out.push_str("<nav class=\"toc\"><strong>Contents</strong><ul>");
     if !opts.results.is_empty() {
-        out.push_str("<li><a href=\"#results-table\">Results</a></li>");
+        out.push_str("<li><a href=\"#results-table\">Results per variant</a></li>");
     }
     // sub-folders are usually variants of one study: compare their headline numbers
     let with_summary: Vec<&Section> = sections
