@@ -150,3 +150,19 @@ pub fn cycle_plots(out: &OutputDir, t: &Table, png: bool) -> Result<(), CliError
     put(out, "blowby", table_chart(t, x, &[("blowby_g_per_s", "blow-by")], "Blow-by into the crankcase", xl, "mass flow (g/s)", "Gas flow from the third land into the crankcase."), png)?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cycle_rows_are_shifted_around_firing_tdc_and_closed() {
+        let mut t = Table::new(["crank_deg", "p_bar"]);
+        for (a, p) in [(0.0, 50.0), (180.0, 2.0), (360.0, 1.0), (540.0, 1.5)] {
+            t.push(vec![Cell::from(a), Cell::from(p)]);
+        }
+        let s = around_firing_tdc(&t, "crank_deg");
+        assert_eq!(s.column("crank_deg").unwrap(), vec![-360.0, -180.0, 0.0, 180.0, 360.0]);
+        assert_eq!(s.column("p_bar").unwrap(), vec![1.0, 1.5, 50.0, 2.0, 1.0]);
+    }
+}

@@ -234,7 +234,7 @@ fn draw_strip<DB: DrawingBackend>(
         let label = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Left, VPos::Center));
         root.draw(&Text::new(row.label.clone(), (sc.px(8.0), yc), label)).map_err(draw_err)?;
         let style = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Center, VPos::Center));
-        let mut right_edge = i32::MIN;
+        let mut right_edge = sc.px(8.0) + frame::text_width(&row.label, FONT_STRIP, sc)?;
         for (x, t) in row.x.iter().zip(&row.text) {
             let Some(px) = to_plot(*x, c.log_x) else { continue };
             if !xa.contains(px) || t.is_empty() {
@@ -272,7 +272,13 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     };
     let y0 = match c.y_range {
         Some(r) => user_range(&c.title, "y", r, c.log_y)?,
-        None => auto_range(finite_bounds(all().map(|p| p.1)), 0.05, c.log_y),
+        None => {
+            // error bars are part of the data: the automatic range shows them whole
+            let bars = c.series.iter().filter_map(|s| s.err.as_ref().map(|e| (s, e))).flat_map(|(s, e)| {
+                s.y.iter().zip(e).filter(|(_, e)| e.is_finite() && **e > 0.0).flat_map(|(y, e)| [y - e, y + e]).filter_map(|v| to_plot(v, c.log_y))
+            });
+            auto_range(finite_bounds(all().map(|p| p.1).chain(bars)), 0.05, c.log_y)
+        }
     };
 
     let colors = colours(c);
@@ -296,6 +302,19 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         (area, None)
     };
 
+    // room left of the plot for the strip's row labels, clear of the values of the first x
+    let widths = c.strip.iter().map(|r| frame::text_width(&r.label, FONT_STRIP, sc)).collect::<Result<Vec<i32>, PlotError>>()?;
+    let plot_area = match widths.into_iter().max() {
+        Some(w) => {
+            let extra = (w + sc.px(26.0) - sc.px(56.0)).max(0);
+            if extra > 0 {
+                plot_area.split_horizontally(extra).1
+            } else {
+                plot_area
+            }
+        }
+        None => plot_area,
+    };
     let angle_x = !c.log_x && is_angle_label(&c.x_label);
     let angle_y = !c.log_y && is_angle_label(&c.y_label);
     // about one tick per 90 px in x (70 px on angle axes, so 0…720° gets its 90° ticks), 55 px in y
