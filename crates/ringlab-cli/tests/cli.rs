@@ -80,7 +80,7 @@ fn malformed_pressure_trace_names_the_line() {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["run", "cycle", "film", "doe", "rough", "grr", "dyno", "scratch", "report", "preset"] {
+    for sub in ["run", "cycle", "film", "doe", "rough", "grr", "dyno", "scratch", "compare", "report", "preset"] {
         ringlab().args([sub, "--help"]).assert().success();
     }
 }
