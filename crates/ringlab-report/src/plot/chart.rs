@@ -5,6 +5,7 @@ use std::collections::HashSet;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::dash::{self, Dash};
 use super::axis::{auto_range, equalize, finite_bounds, to_plot, user_range, Axis};
 use super::decimate;
 use super::frame::{self, draw_err, is_angle_label, plot_dims, y_label_area};
@@ -136,13 +137,27 @@ fn colours(c: &Chart) -> Vec<RGBColor> {
     out
 }
 
-/// Legend entries and marker shapes, in series order.
-fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>) {
+/// Line style of the `k`-th line of a chart: the four styles cycle faster than the eight
+/// colours, and after a full round of colours the style shifts by one, so no two of the
+/// first 32 lines share both colour and style.
+fn nth_dash(k: usize) -> Dash {
+    Dash::nth(k + k / PALETTE.len())
+}
+
+/// Legend entries, marker shapes and line styles, in series order.
+fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>, Vec<Dash>) {
     let mut entries = Vec::new();
     let mut shapes = Vec::new();
-    let mut markers = 0;
+    let mut dashes = Vec::new();
+    let (mut markers, mut lines) = (0, 0);
     for (i, s) in c.series.iter().enumerate() {
-        let dashed = i >= PALETTE.len();
+        let dash = if has_line(s.kind) {
+            lines += 1;
+            nth_dash(lines - 1)
+        } else {
+            Dash::Solid
+        };
+        dashes.push(dash);
         let shape = match s.kind {
             SeriesKind::Points | SeriesKind::LinePoints => {
                 markers += 1;
@@ -156,18 +171,96 @@ fn styles(c: &Chart, colors: &[RGBColor]) -> (Vec<Entry>, Vec<Option<Marker>>) {
         }
         let sample = match (s.kind, shape) {
             (SeriesKind::Points, Some(shape)) => Sample::Marker { shape, filled: false },
-            (SeriesKind::LinePoints, Some(shape)) => Sample::LineMarker { shape, dashed },
-            _ => Sample::Line { dashed },
+            (SeriesKind::LinePoints, Some(shape)) => Sample::LineMarker { shape, dash },
+            _ => Sample::Line { dash },
         };
         entries.push(Entry { label: s.label.clone(), color: colors[i], sample });
     }
-    (entries, shapes)
+    (entries, shapes, dashes)
 }
 
-pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Scale) -> Result<(), PlotError> {
+/// Vertical ± error bars with short caps, clipped to the plot box.
+fn error_bars<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, frame::Coord>,
+    s: &Series,
+    c: &Chart,
+    (xa, ya): (&Axis, &Axis),
+    color: RGBColor,
+    sc: Scale,
+) -> Result<(), PlotError> {
+    let Some(err) = &s.err else { return Ok(()) };
+    let style = color.stroke_width(sc.stroke(1.2));
+    let cap = sc.px(4.0);
+    for ((x, y), e) in s.x.iter().zip(&s.y).zip(err) {
+        if !e.is_finite() || *e <= 0.0 {
+            continue;
+        }
+        let (Some(px), Some(lo), Some(hi)) = (to_plot(*x, c.log_x), to_plot(y - e, c.log_y), to_plot(y + e, c.log_y)) else { continue };
+        if !xa.contains(px) {
+            continue;
+        }
+        let (lo, hi) = (lo.max(ya.lo), hi.min(ya.hi));
+        if lo >= hi {
+            continue;
+        }
+        let a = chart.backend_coord(&(px, lo));
+        let b = chart.backend_coord(&(px, hi));
+        root.draw(&PathElement::new(vec![a, b], style)).map_err(draw_err)?;
+        for end in [a, b] {
+            root.draw(&PathElement::new(vec![(end.0 - cap, end.1), (end.0 + cap, end.1)], style)).map_err(draw_err)?;
+        }
+    }
+    Ok(())
+}
+
+/// Height of one strip row in design pixels.
+pub const STRIP_ROW: f64 = 22.0;
+const FONT_STRIP: f64 = 13.0;
+
+/// The strip rows under the x axis, in the band `band` (backend pixel rows) of `root`.
+fn draw_strip<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &ChartContext<'_, DB, frame::Coord>,
+    c: &Chart,
+    xa: &Axis,
+    band_top: i32,
+    sc: Scale,
+) -> Result<(), PlotError> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    for (k, row) in c.strip.iter().enumerate() {
+        let yc = band_top + sc.px(STRIP_ROW * (k as f64 + 0.5));
+        // row labels at the figure's left edge, clear of the first value under the axis
+        let label = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Left, VPos::Center));
+        root.draw(&Text::new(row.label.clone(), (sc.px(8.0), yc), label)).map_err(draw_err)?;
+        let style = frame::font(FONT_STRIP, sc).pos(Pos::new(HPos::Center, VPos::Center));
+        let mut right_edge = sc.px(8.0) + frame::text_width(&row.label, FONT_STRIP, sc)?;
+        for (x, t) in row.x.iter().zip(&row.text) {
+            let Some(px) = to_plot(*x, c.log_x) else { continue };
+            if !xa.contains(px) || t.is_empty() {
+                continue;
+            }
+            let at = chart.backend_coord(&(px, xa.lo)).0;
+            let w = frame::text_width(t, FONT_STRIP, sc)?;
+            if at - w / 2 <= right_edge + sc.px(3.0) {
+                continue;
+            }
+            right_edge = at + w / 2;
+            root.draw(&Text::new(t.clone(), (at, yc), style.clone())).map_err(draw_err)?;
+        }
+    }
+    Ok(())
+}
+
+pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Scale, raster: bool) -> Result<(), PlotError> {
     for s in &c.series {
         if s.x.len() != s.y.len() {
             return Err(PlotError::LengthMismatch { title: c.title.clone(), series: s.label.clone(), x: s.x.len(), y: s.y.len() });
+        }
+        if let Some(e) = &s.err {
+            if e.len() != s.y.len() {
+                return Err(PlotError::InvalidData { title: c.title.clone(), what: format!("series `{}` has {} y values but {} error values", s.label, s.y.len(), e.len()) });
+            }
         }
     }
     let pts: Vec<_> = c.series.iter().map(|s| plot_points(s, c.log_x, c.log_y)).collect();
@@ -179,12 +272,27 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     };
     let y0 = match c.y_range {
         Some(r) => user_range(&c.title, "y", r, c.log_y)?,
-        None => auto_range(finite_bounds(all().map(|p| p.1)), 0.05, c.log_y),
+        None => {
+            // error bars are part of the data: the automatic range shows them whole
+            let bars = c.series.iter().filter_map(|s| s.err.as_ref().map(|e| (s, e))).flat_map(|(s, e)| {
+                s.y.iter().zip(e).filter(|(_, e)| e.is_finite() && **e > 0.0).flat_map(|(y, e)| [y - e, y + e]).filter_map(|v| to_plot(v, c.log_y))
+            });
+            auto_range(finite_bounds(all().map(|p| p.1).chain(bars)), 0.05, c.log_y)
+        }
     };
 
     let colors = colours(c);
-    let (entries, shapes) = styles(c, &colors);
+    let (entries, shapes, dashes) = styles(c, &colors);
     let area = frame::title_area(root, &c.title, sc)?;
+    // the strip takes a band at the bottom, under the x axis title
+    let strip_h = sc.px(STRIP_ROW * c.strip.len() as f64);
+    let (area, strip_top) = if strip_h > 0 {
+        let h = area.dim_in_pixel().1 as i32;
+        let top = area.get_base_pixel().1 + h - strip_h;
+        (area.split_vertically(h - strip_h).0, Some(top))
+    } else {
+        (area, None)
+    };
     let legend_w = legend::panel_width(&entries, sc)?;
     let (plot_area, side) = if legend_w > 0.0 {
         let w = area.dim_in_pixel().0 as i32;
@@ -194,6 +302,19 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         (area, None)
     };
 
+    // room left of the plot for the strip's row labels, clear of the values of the first x
+    let widths = c.strip.iter().map(|r| frame::text_width(&r.label, FONT_STRIP, sc)).collect::<Result<Vec<i32>, PlotError>>()?;
+    let plot_area = match widths.into_iter().max() {
+        Some(w) => {
+            let extra = (w + sc.px(26.0) - sc.px(56.0)).max(0);
+            if extra > 0 {
+                plot_area.split_horizontally(extra).1
+            } else {
+                plot_area
+            }
+        }
+        None => plot_area,
+    };
     let angle_x = !c.log_x && is_angle_label(&c.x_label);
     let angle_y = !c.log_y && is_angle_label(&c.y_label);
     // about one tick per 90 px in x (70 px on angle axes, so 0…720° gets its 90° ticks), 55 px in y
@@ -208,6 +329,9 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         let mut xa = Axis::new(xr.0, xr.1, c.log_x, nx, angle_x);
         if c.x_range.is_none() && !c.equal_aspect {
             xa = xa.snapped(0.02, nx, angle_x);
+        }
+        if c.whole_x {
+            xa = xa.whole();
         }
         Ok((xa, ya))
     };
@@ -225,21 +349,15 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
     let bx = (xa.lo, xa.hi, ya.lo, ya.hi);
     for (i, s) in c.series.iter().enumerate() {
         let color = colors[i];
-        let style = color.stroke_width(sc.stroke(2.0));
         if has_line(s.kind) {
             let width = chart.plotting_area().dim_in_pixel().0 as i32;
             for run in clipped_runs(&pts[i], bx) {
                 let run = decimate::thin(run, width, |p| chart.backend_coord(&p));
-                if i >= PALETTE.len() {
-                    chart
-                        .plotting_area()
-                        .draw(&plotters::element::DashedPathElement::new(run, sc.px(8.0), sc.px(5.0), style))
-                        .map_err(draw_err)?;
-                } else {
-                    chart.plotting_area().draw(&PathElement::new(run, style)).map_err(draw_err)?;
-                }
+                let px: Vec<(i32, i32)> = run.iter().map(|p| chart.backend_coord(p)).collect();
+                dash::draw_line(root, &px, color, sc.stroke(2.0), dashes[i], sc, raster)?;
             }
         }
+        error_bars(root, &chart, s, c, (&xa, &ya), color, sc)?;
         if has_line(s.kind) && shapes[i].is_none() {
             // a finite point between two gaps has no line to be part of: show it as a dot
             for p in isolated(&pts[i]) {
@@ -265,10 +383,13 @@ pub fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart, sc: Sc
         frame::note(&chart, &xa, &ya, "no finite data", sc)?;
     }
     frame::border(&chart, &xa, &ya, sc)?;
+    if let Some(top) = strip_top {
+        draw_strip(root, &chart, c, &xa, top, sc)?;
+    }
     if let Some(side) = side {
         let rows = chart.plotting_area().get_pixel_range().1;
         let x0 = side.get_pixel_range().0.start;
-        legend::draw(root, &entries, (x0, rows.start), rows.end - rows.start, sc)?;
+        legend::draw(root, &entries, (x0, rows.start), rows.end - rows.start, sc, raster)?;
     }
     Ok(())
 }

@@ -7,6 +7,7 @@ mod bars;
 mod chart;
 mod colorbar;
 mod contour;
+mod dash;
 mod decimate;
 mod font;
 mod frame;
@@ -20,6 +21,7 @@ mod trimap;
 pub use meta::{read_svg_meta, SvgMeta};
 pub use render::{render_png, render_svg, write_figure, PNG_SCALE};
 pub use style::PALETTE;
+
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,11 +44,14 @@ pub struct Series {
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub kind: SeriesKind,
+    /// Optional ± error (one standard deviation) per point, drawn as vertical bars; NaN
+    /// draws none at that point.
+    pub err: Option<Vec<f64>>,
 }
 
 impl Series {
     pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>, kind: SeriesKind) -> Self {
-        Series { label: label.into(), x, y, kind }
+        Series { label: label.into(), x, y, kind, err: None }
     }
     pub fn line(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::Line)
@@ -56,6 +61,11 @@ impl Series {
     }
     pub fn line_points(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::LinePoints)
+    }
+    /// The same series with ± error bars (one value per point).
+    pub fn with_err(mut self, err: Vec<f64>) -> Self {
+        self.err = Some(err);
+        self
     }
     pub fn step(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
         Self::new(label, x, y, SeriesKind::Step)
@@ -96,6 +106,26 @@ pub struct Chart {
     pub log_y: bool,
     /// One unit in x is as long on screen as one unit in y (profiles, polar plots in x–y).
     pub equal_aspect: bool,
+    /// Rows of text under the x axis, one value per x position (the operating point of
+    /// each step of a schedule: rpm, throttle). Empty = none.
+    pub strip: Vec<StripRow>,
+    /// x ticks on whole numbers only (schedule steps).
+    pub whole_x: bool,
+}
+
+/// One row of a [`Chart`]'s strip: a label (with unit) and a text at each x position.
+/// A text that would overlap its left neighbour is left out, so dense axes stay legible.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StripRow {
+    pub label: String,
+    pub x: Vec<f64>,
+    pub text: Vec<String>,
+}
+
+impl StripRow {
+    pub fn new(label: impl Into<String>, x: Vec<f64>, text: Vec<String>) -> Self {
+        StripRow { label: label.into(), x, text }
+    }
 }
 
 impl Chart {
@@ -111,7 +141,19 @@ impl Chart {
             log_x: false,
             log_y: false,
             equal_aspect: false,
+            strip: Vec::new(),
+            whole_x: false,
         }
+    }
+    /// Ticks of the x axis on whole numbers only (schedule steps, counts).
+    pub fn whole_x(mut self) -> Self {
+        self.whole_x = true;
+        self
+    }
+    /// Add a row of text under the x axis (see [`StripRow`]).
+    pub fn strip_row(mut self, r: StripRow) -> Self {
+        self.strip.push(r);
+        self
     }
     pub fn series(mut self, s: Series) -> Self {
         self.series.push(s);
@@ -296,7 +338,7 @@ impl Figure {
     /// Canvas size in SVG pixels.
     pub fn size(&self) -> (u32, u32) {
         match self {
-            Figure::Chart(_) => (800, 500),
+            Figure::Chart(c) => (800, 500 + (chart::STRIP_ROW * c.strip.len() as f64).round() as u32),
             Figure::Heatmap(_) => (800, 560),
             Figure::Bars(_) => (800, 480),
             Figure::TriMap(_) => (800, 560),
