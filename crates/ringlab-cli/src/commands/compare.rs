@@ -89,7 +89,7 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
             return Err(CliError::msg(format!("--out `{}` is one of the compared runs (`{}`): name another folder", out_path.display(), d.display())));
         }
     }
-    let out = OutputDir::prepare(&out_path, if a.flags.force { Existing::Overwrite } else { Existing::Refuse })?;
+    let out = OutputDir::claim(&out_path, if a.flags.force { Existing::Overwrite } else { Existing::Refuse })?;
     let variants = labelled(&runs);
     let spread = runs.iter().find_map(|(_, r)| runin::measured_spread(&r.dir));
     runin::schedule_plots(&out, &variants, spread.as_ref(), a.flags.png)?;
@@ -119,6 +119,8 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
     }
     if !a.no_report {
         crate::commands::report::build_report(out.path())?;
+        out.record("report.html")?;
     }
+    out.complete()?;
     crate::write::print_summary(&Value::Object(summary), a.flags.json, out.path())
 }
