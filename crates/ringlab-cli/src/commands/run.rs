@@ -163,7 +163,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
     out.write_bytes("schedule.toml", schedule_text.as_bytes())?;
 
     let multi = MultiProgress::with_draw_target(ProgressDrawTarget::stderr());
-    let style = ProgressStyle::with_template("{prefix:>16} [{bar:30}] step {pos}/{len} {msg}").map_err(|e| CliError::msg(e.to_string()))?.progress_chars("=> ");
+    let style = ProgressStyle::with_template("{prefix:>16} [{bar:30}] step {pos}/{len}  {elapsed} (eta {eta}) {msg}").map_err(|e| CliError::msg(e.to_string()))?.progress_chars("=> ");
     let mut dirs = BTreeMap::new();
     let mut bars = BTreeMap::new();
     let mut resume = BTreeMap::new();

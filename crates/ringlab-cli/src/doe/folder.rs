@@ -148,7 +148,10 @@ pub fn execute(plan: &Plan, runner: &dyn StudyRunner, opts: &RunOptions) -> Resu
     let existing = read_records(out.path())?;
     let bar = if opts.progress {
         let b = indicatif::ProgressBar::new(0);
-        b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {elapsed} (eta {eta})").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+        // the running-in study's bar style (`ringlab run`): prefix, bar, count, elapsed, ETA
+        let style = indicatif::ProgressStyle::with_template("{prefix:>16} [{bar:30}] run {pos}/{len}  {elapsed} (eta {eta})").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar());
+        b.set_style(style.progress_chars("=> "));
+        b.set_prefix("doe");
         b
     } else {
         indicatif::ProgressBar::hidden()

@@ -43,6 +43,12 @@ pub fn write_thermal(out: &OutputDir, s: &ThermalStudy, png: bool) -> Result<(),
         let tag = slug(&r.name);
         let map = von_mises_map(&r.mesh, &r.hottest, &format!("Thermal von Mises, {} + MoS₂ at t = {:.0} s", r.name, r.hottest_time_s), "Uniformly heated free section at its hottest step; nodal values per material.", None);
         write(out, &format!("thermal_von_mises_{tag}"), map.into(), png)?;
+        // the coating and the face are a sliver of the whole section: the outer 0.5 mm again
+        let g = &r.mesh.geometry;
+        let ro = g.outer_radius_m();
+        let win = [ro - 0.5e-3, ro, 0.0, g.axial_height_m];
+        let zoom = von_mises_map(&r.mesh, &r.hottest, &format!("Thermal von Mises near the face, {} + MoS₂ at t = {:.0} s", r.name, r.hottest_time_s), "Outer 0.5 mm of the section (coating, face, interface) at its hottest step; nodal values per material.", Some(win));
+        write(out, &format!("thermal_von_mises_face_{tag}"), zoom.into(), png)?;
         write_vtu(out, &format!("thermal_{tag}.vtu"), &r.mesh, &r.hottest)?;
     }
     out.write_table("thermal.csv", &t)?;
