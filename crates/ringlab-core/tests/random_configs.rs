@@ -31,7 +31,7 @@ fn scale_text(s: &str, f: f64) -> Option<String> {
 }
 
 fn perturb(v: &mut toml::Value, rng: &mut Rng, path: &str) {
-    let mut factor = |rng: &mut Rng| (rng.unit() < 0.08).then(|| (0.75f64.ln() + rng.unit() * (1.33f64 / 0.75).ln()).exp());
+    let factor = |rng: &mut Rng| (rng.unit() < 0.08).then(|| (0.75f64.ln() + rng.unit() * (1.33f64 / 0.75).ln()).exp());
     match v {
         toml::Value::Float(x) => {
             if let Some(f) = factor(rng) {
