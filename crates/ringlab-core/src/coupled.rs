@@ -70,6 +70,18 @@ impl CoupledInputs {
         self.gap_angles.get(k).copied().or_else(|| cfg.rings.get(k).map(|r| r.gap_angle.si)).unwrap_or(0.0)
     }
 
+    /// Gap angle at which ring `k`'s open-ring contact with the bore is solved: the cycle's
+    /// ([`CoupledInputs::gap_angle`]) with `rotation.contact_follows_rotation`, else the
+    /// configured one.
+    pub fn contact_gap_angle(&self, cfg: &Config, k: usize) -> f64 {
+        let configured = cfg.rings.get(k).map_or(0.0, |r| r.gap_angle.si);
+        if cfg.rotation.contact_follows_rotation {
+            self.gap_angle(cfg, k)
+        } else {
+            configured
+        }
+    }
+
     pub fn from_config(cfg: &Config) -> Self {
         CoupledInputs {
             temps: PackTemperatures::from_config(cfg),
@@ -176,7 +188,7 @@ fn film_inputs(cfg: &Config, k: usize, e: &EngineCycle, gas: &GasCycle, radial: 
     let slot = ringpack::network_slot(cfg, k);
     // a ring that does not conform to a distorted bore carries its whole radial load on the
     // contact arcs only (docs/conform.md; the light gaps leak into the gas network)
-    let contact = open_conform::FilmContact::of_rotated_ring(cfg, k, temps, inp.gap_angle(cfg, k))?;
+    let contact = open_conform::FilmContact::of_rotated_ring(cfg, k, temps, inp.contact_gap_angle(cfg, k))?;
     let elastic = ringpack::elastic_load_per_land(cfg, ring)?;
     let oil = ringpack::oil(cfg)?;
     let liner = LinerTemperature { t_tdc_k: temps.liner_tdc_k, t_bdc_k: temps.liner_bdc_k };

@@ -56,7 +56,10 @@ pub fn charge_inputs(cfg: &Config, residual_temperature: f64) -> ChargeInputs {
 /// model's own cycle (docs/model/cylinder.md, "Residual gas"): a fixed point, since that
 /// temperature depends on the charge. The map T_r → T_r' is a weak contraction (a hotter
 /// residual means less of it and a hotter mixture, which nearly cancel in the exhaust
-/// state), so it settles to 0.1 K within a few passes; 30 passes bound it. The Wiebe model
+/// state), so it settles within a few passes. It is iterated to 1e-9 relative, not to a
+/// looser absolute step: a stopping rule whose pass count changes with the inputs makes the
+/// charge jump between neighbouring inputs, and finite-difference Jacobians (calibration,
+/// sensitivities) see the jump; 30 passes bound it. The Wiebe model
 /// is used whatever `combustion.pressure_model` is, since the Otto cycle has no heat loss
 /// and a measured trace no exhaust temperature.
 pub fn trapped_charge(cfg: &Config) -> TrappedCharge {
@@ -73,7 +76,7 @@ pub fn trapped_charge(cfg: &Config) -> TrappedCharge {
         if !(next.is_finite() && next > 0.0) {
             return charge;
         }
-        let converged = (next - t_r).abs() < 0.1;
+        let converged = (next - t_r).abs() <= 1e-9 * t_r;
         t_r = next;
         charge = cylinder::trapped_charge(&geom, &charge_inputs(cfg, t_r));
         if converged {

@@ -35,7 +35,9 @@ pub fn gas_pack(cfg: &Config, temps: &PackTemperatures, gap_angles: &[f64]) -> R
         let ring_k = temps.ring(k);
         // light gaps in the distorted bore leak past the ring face (0 without a distortion)
         let gap_angle_rad = gap_angles.get(k).copied().unwrap_or(ring.gap_angle.si);
-        let leak = open_conform::light_gap_leak_area_rotated(cfg, k, temps, gap_angle_rad)?;
+        // the open-ring contact at the rotated gap only on request (`rotation.contact_follows_rotation`)
+        let contact_gap = if cfg.rotation.contact_follows_rotation { gap_angle_rad } else { ring.gap_angle.si };
+        let leak = open_conform::light_gap_leak_area_rotated(cfg, k, temps, contact_gap)?;
         Ok(RingGroove {
             ring_axial_height_m: ring.axial_height.si,
             groove_height_m: hot_groove_height(cfg, ring, ring_k, temps)?,

@@ -144,8 +144,9 @@ fn the_face_load_of_the_open_ring_has_no_first_harmonic() {
 }
 
 /// A ring that has rotated meets the distortion with its gap elsewhere: the open solve, the
-/// gas network's face leak and the film's contact share follow the rotated gap angle, and the
-/// configured angle gives back the configured answer.
+/// gas network's face leak and the film's contact share follow the rotated gap angle (with
+/// `rotation.contact_follows_rotation`), and the configured angle gives back the configured
+/// answer.
 #[test]
 fn the_open_ring_follows_its_rotated_gap() {
     use ringlab_core::open_conform::{light_gap_leak_area_rotated, open_contact_rotated};
@@ -160,6 +161,10 @@ fn the_open_ring_follows_its_rotated_gap() {
     assert!(open_contact_rotated(&c, TOP, &t, f64::NAN, 0.0).is_err());
     let mut gaps: Vec<f64> = c.rings.iter().map(|r| r.gap_angle.si).collect();
     gaps[TOP] = turned;
+    // by default the contact stays at the configured gap (rotation.contact_follows_rotation)
+    assert_eq!(gaspack::gas_pack(&c, &t, &gaps).unwrap().top.face_leak_area_m2, a0);
+    let mut c = c;
+    c.rotation.contact_follows_rotation = true;
     let pack = gaspack::gas_pack(&c, &t, &gaps).unwrap();
     assert_eq!(pack.top.face_leak_area_m2, a1);
     assert_eq!(FilmContact::of_rotated_ring(&c, TOP, &t, turned).unwrap().share, open_contact_rotated(&c, TOP, &t, turned, 0.0).unwrap().contact_fraction.clamp(0.05, 1.0));

@@ -68,7 +68,7 @@ fn transport_options(cfg: &Config) -> TransportOptions {
 fn ring_film(cfg: &Config, k: usize, inp: &CoupledInputs, inputs: Vec<FilmStepInput>, cycle: FilmCycle, supply: Vec<Option<f64>>) -> Result<RingFilm, StudyError> {
     let ring = cfg.rings.get(k).ok_or_else(|| crate::params::ConfigError::Invalid { path: "rings".into(), value: format!("ring {}", k + 1), requirement: "not in the pack".into() })?;
     // per-metre results times the length of film that carries the load (the contact arcs)
-    let scale = crate::open_conform::FilmContact::of_rotated_ring(cfg, k, &inp.temps, inp.gap_angle(cfg, k))?.film_length_m(cfg, ring);
+    let scale = crate::open_conform::FilmContact::of_rotated_ring(cfg, k, &inp.temps, inp.contact_gap_angle(cfg, k))?.film_length_m(cfg, ring);
     let force_n: Vec<f64> = cycle.steps.iter().map(|s| s.friction_n_per_m * scale).collect();
     let power_w: Vec<f64> = force_n.iter().zip(&inputs).map(|(f, s)| (f * s.u_m_s).abs()).collect();
     let work_j: f64 = power_w.iter().zip(&inputs).map(|(p, s)| p * s.dt_s).sum();

@@ -43,6 +43,12 @@ pub struct RotationSettings {
     /// Hoop radius for the rotation model only (default: half the bore).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ring_radius: Option<ringlab_common::Qty<ringlab_common::units::dim::Length>>,
+    /// Over a running-in schedule, solve the open ring's contact with the bore (face leak,
+    /// film contact share) at the rotated gap angle rather than the configured one. Off by
+    /// default: the rotation angle reacts to round-off (docs/validation/convergence.md), and
+    /// through the contact it made the wear depend on the number of wear updates by ±3 %
+    /// without converging; the gap positions of the second-land gas path always rotate.
+    pub contact_follows_rotation: bool,
 }
 
 impl RotationSettings {
@@ -74,6 +80,7 @@ impl Default for RotationSettings {
             max_cycles_per_update: 400,
             ring_mass: None,
             ring_radius: None,
+            contact_follows_rotation: false,
         }
     }
 }
