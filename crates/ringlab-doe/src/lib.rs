@@ -4,7 +4,8 @@
 //! The pieces are usable on their own ([`design`], [`fit`], [`desirability`],
 //! [`optimize`]); [`study`] runs a design through any simulation that implements
 //! [`StudyRunner`] and keeps each finished run in a [`study::RunStore`]; [`summary`] holds
-//! the typed results of fits and optima. The crate does no I/O: the `ringlab doe` commands
+//! the typed results of fits and optima; [`uncertain`] samples input distributions by Latin
+//! hypercube and gives per-output percentiles. The crate does no I/O: the `ringlab doe` commands
 //! in `ringlab-cli` read the study files and write the study folders.
 
 pub mod anova_groups;
@@ -21,6 +22,7 @@ pub mod rng;
 pub mod stationary;
 pub mod study;
 pub mod summary;
+pub mod uncertain;
 
 pub use error::{BoxError, DoeError, RunnerError};
 
