@@ -2,7 +2,7 @@
 //! closed form. The tolerance is not statistical: with one sample in each of the N strata
 //! of [0, 1], the sorted i-th sample lies in stratum i, so the definition-7 percentile at
 //! h = (N − 1) p lies between the input quantiles Q(⌊h⌋/N) and Q((⌊h⌋ + 2)/N) mapped
-//! through the response; the band is about 2/N wide in probability.
+//! through an increasing response (mirrored for a decreasing one); the band is about 2/N wide in probability.
 
 use ringlab_doe::uncertain::{sample, Band, Distribution};
 
@@ -11,8 +11,11 @@ fn check(d: Distribution, n: usize, a: f64, b: f64) {
     let ys: Vec<f64> = xs.iter().map(|x| a + b * x).collect();
     let band = Band::of(&ys);
     for (p, got) in [(0.05, band.p05), (0.5, band.p50), (0.95, band.p95)] {
-        let exact = a + b * d.quantile(p);
-        let j = ((n - 1) as f64 * p).floor();
+        // a decreasing response reverses the order: y's p-quantile is x's (1 − p)-quantile,
+        // and y₍ⱼ₎, y₍ⱼ₊₁₎ are x₍ₙ₋₁₋ⱼ₎, x₍ₙ₋₂₋ⱼ₎
+        let exact = a + b * d.quantile(if b >= 0.0 { p } else { 1.0 - p });
+        let jy = ((n - 1) as f64 * p).floor();
+        let j = if b >= 0.0 { jy } else { n as f64 - 2.0 - jy };
         let (lo, hi) = (a + b * d.quantile((j / n as f64).max(1e-300)), a + b * d.quantile(((j + 2.0) / n as f64).min(1.0 - 1e-16)));
         let (lo, hi) = (lo.min(hi), lo.max(hi));
         assert!(got >= lo && got <= hi, "{d:?} N {n} p {p}: {got} outside the stratum bound [{lo}, {hi}] (exact {exact})");
