@@ -24,6 +24,8 @@ pub enum Command {
     Run(commands::run::RunArgs),
     /// Fit configuration coefficients to a dynamometer log, with standard errors and a hold-out prediction
     Calibrate(crate::calibrate::CalibrateArgs),
+    /// Uncertainty bands of the running-in schedule: uncertain keys sampled by Latin hypercube, per-step 5/50/95 % percentiles
+    Uncertain(crate::uncertain::UncertainArgs),
     /// One engine cycle at one operating point: kinematics, cylinder gas, forces
     Cycle(commands::cycle::CycleArgs),
     /// One compression ring in the (distorted) bore: mechanics, hot gap, conformability, light gaps
@@ -59,6 +61,7 @@ pub fn dispatch(command: &Command) -> Result<(), CliError> {
     match command {
         Command::Run(a) => commands::run::run(a),
         Command::Calibrate(a) => crate::calibrate::run(a),
+        Command::Uncertain(a) => crate::uncertain::run(a),
         Command::Cycle(a) => commands::cycle::run(a),
         Command::Conform(a) => commands::conform::run(a),
         Command::Chamfer(a) => commands::chamfer::run(a),

@@ -8,6 +8,7 @@
 //! - [`commands`]: one module per subcommand (its arguments and how it runs);
 //! - [`writers`]: the files of each study folder (CSV, JSON, VTK);
 //! - [`plots`]: the figures of each study (through `ringlab-report`);
+//! - [`uncertain`]: `ringlab uncertain`, Latin-hypercube bands of the running-in schedule;
 //! - [`doe`]: the `ringlab doe` command set and the files of a study folder;
 //! - [`summary_table`]: what a study prints without `--json` (tables per variant, row);
 //! - [`files`], [`input`]: reading what the user names (size-limited), presets and configs;
@@ -30,6 +31,7 @@ pub mod runs;
 pub mod runout;
 pub mod stdout;
 pub mod summary_table;
+pub mod uncertain;
 pub mod write;
 pub mod writers;
 

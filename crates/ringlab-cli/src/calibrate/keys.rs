@@ -52,6 +52,21 @@ fn split_number(s: &str) -> Option<(f64, String)> {
     v.is_finite().then(|| (v, t[i..].trim().to_string()))
 }
 
+/// A numeric key of the configuration: its value, the unit it is written in ("" for a plain
+/// number) and whether it is written as a string.
+pub fn locate(path: &str, base: &toml::Value) -> Result<(f64, String, bool), String> {
+    let value = toml_path::get(base, path).map_err(|e| e.to_string())?;
+    Ok(match value {
+        toml::Value::Float(f) => (*f, String::new(), false),
+        toml::Value::Integer(i) => (*i as f64, String::new(), false),
+        toml::Value::String(s) => {
+            let (v, u) = split_number(s).ok_or_else(|| format!("`{path}` = \"{s}\" is not a number with an optional unit"))?;
+            (v, u, true)
+        }
+        other => return Err(format!("`{path}` = {other} is not a number; use a numeric key (a table row such as `charge.volumetric_efficiency.2.1` is one)")),
+    })
+}
+
 /// Read one `--fit` item against the base configuration. Without bounds the range is
 /// [start/10, 10 start] for a positive start (a decade either way: the coefficients worth
 /// fitting are rarely known better), and bounds are required otherwise.
@@ -59,16 +74,7 @@ pub fn parse_fit(item: &str, base: &toml::Value) -> Result<FitKey, CliError> {
     let flag = |v: &str, p: String| CliError::from(FlagError::new("--fit", v, p));
     let parts: Vec<&str> = item.trim().split(':').collect();
     let path = parts[0].trim();
-    let value = toml_path::get(base, path).map_err(|e| flag(item, e.to_string()))?;
-    let (start, unit, string_value) = match value {
-        toml::Value::Float(f) => (*f, String::new(), false),
-        toml::Value::Integer(i) => (*i as f64, String::new(), false),
-        toml::Value::String(s) => {
-            let (v, u) = split_number(s).ok_or_else(|| flag(item, format!("`{path}` = \"{s}\" is not a number with an optional unit")))?;
-            (v, u, true)
-        }
-        other => return Err(flag(item, format!("`{path}` = {other} is not a number; fit a numeric key (a table row such as `charge.volumetric_efficiency.2.1` is one)"))),
-    };
+    let (start, unit, string_value) = locate(path, base).map_err(|e| flag(item, e))?;
     let in_unit = if unit.is_empty() { String::new() } else { format!(" (in {unit}, the unit the configuration writes it in)") };
     let (lo, hi) = match parts.len() {
         1 if start > 0.0 => (start / 10.0, start * 10.0),
