@@ -1,26 +1,37 @@
 //! Percentiles of a linear response y = a + b·x over Latin-hypercube samples against the
 //! closed form. The tolerance is not statistical: with one sample in each of the N strata
-//! of [0, 1], the sorted i-th sample lies in stratum i, so the definition-7 percentile at
-//! h = (N − 1) p lies between the input quantiles Q(⌊h⌋/N) and Q((⌊h⌋ + 2)/N) mapped
-//! through an increasing response (mirrored for a decreasing one); the band is about 2/N wide in probability.
+//! of [0, 1], the sorted i-th sample lies in stratum i, [Q(i/N), Q((i + 1)/N)] mapped
+//! through the response (mirrored for a decreasing one), so the definition-7 percentile at
+//! h = (N − 1) p, (1 − f) y₍ⱼ₎ + f y₍ⱼ₊₁₎ with j = ⌊h⌋, lies in the same weighting of the
+//! strata j and j + 1: a window one stratum (1/N in probability) wide.
 
 use ringlab_doe::uncertain::{sample, Band, Distribution};
+
+/// Where the i-th smallest of the N responses can lie: its input lies in one stratum.
+fn order_stat_range(d: &Distribution, n: usize, i: usize, a: f64, b: f64) -> (f64, f64) {
+    let q = |k: usize| d.quantile((k as f64 / n as f64).clamp(1e-300, 1.0 - 1e-16));
+    // a decreasing response reverses the order: the i-th smallest y is the (N − 1 − i)-th x
+    let k = if b >= 0.0 { i } else { n - 1 - i };
+    let (y0, y1) = (a + b * q(k), a + b * q(k + 1));
+    (y0.min(y1), y0.max(y1))
+}
 
 fn check(d: Distribution, n: usize, a: f64, b: f64) {
     let xs: Vec<f64> = sample(std::slice::from_ref(&d), n, 42).into_iter().map(|r| r[0]).collect();
     let ys: Vec<f64> = xs.iter().map(|x| a + b * x).collect();
     let band = Band::of(&ys);
     for (p, got) in [(0.05, band.p05), (0.5, band.p50), (0.95, band.p95)] {
-        // a decreasing response reverses the order: y's p-quantile is x's (1 − p)-quantile,
-        // and y₍ⱼ₎, y₍ⱼ₊₁₎ are x₍ₙ₋₁₋ⱼ₎, x₍ₙ₋₂₋ⱼ₎
         let exact = a + b * d.quantile(if b >= 0.0 { p } else { 1.0 - p });
-        let jy = ((n - 1) as f64 * p).floor();
-        let j = if b >= 0.0 { jy } else { n as f64 - 2.0 - jy };
-        let (lo, hi) = (a + b * d.quantile((j / n as f64).max(1e-300)), a + b * d.quantile(((j + 2.0) / n as f64).min(1.0 - 1e-16)));
-        let (lo, hi) = (lo.min(hi), lo.max(hi));
-        assert!(got >= lo && got <= hi, "{d:?} N {n} p {p}: {got} outside the stratum bound [{lo}, {hi}] (exact {exact})");
-        // and the bound itself is close to the exact value at this N
-        assert!((got - exact).abs() <= (hi - lo), "{d:?} N {n} p {p}: {got} vs {exact}");
+        // definition 7 weighs the order statistics j and j + 1 by 1 − f and f
+        let h = (n - 1) as f64 * p;
+        let (j, f) = (h.floor() as usize, h - h.floor());
+        let (l0, h0) = order_stat_range(&d, n, j, a, b);
+        let (l1, h1) = order_stat_range(&d, n, (j + 1).min(n - 1), a, b);
+        let (lo, hi) = ((1.0 - f) * l0 + f * l1, (1.0 - f) * h0 + f * h1);
+        assert!(got >= lo - 1e-12 && got <= hi + 1e-12, "{d:?} N {n} p {p}: {got} outside the stratum bound [{lo}, {hi}] (exact {exact})");
+        // the exact percentile is within a stratum either side of that window
+        let (wl, wh) = (l0.min(lo), h1.max(hi));
+        assert!(exact >= wl - (wh - wl) && exact <= wh + (wh - wl), "{d:?} N {n} p {p}: exact {exact} far from [{lo}, {hi}]");
     }
 }
 
