@@ -47,6 +47,9 @@ pub enum StudyError {
     /// A failure inside one wear update of a running-in schedule.
     #[error("step {step} update {update}: {source}")]
     AtUpdate { step: usize, update: usize, source: Box<StudyError> },
+    /// A failure in one variant of a running-in study.
+    #[error("variant `{variant}`: {source}")]
+    InVariant { variant: String, source: Box<StudyError> },
     /// The caller asked the study to stop (e.g. its checkpoint could not be saved).
     #[error("stopped by the caller after step {step} of `{variant}`")]
     Stopped { variant: String, step: usize },

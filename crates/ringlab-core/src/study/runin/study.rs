@@ -65,7 +65,8 @@ impl RunStudy {
         };
         let state = run_variant(cfg, &opts.schedule, v.clone(), state, &mut on_step, &progress).map_err(|e| match e {
             StudyError::Stopped { step, .. } => StudyError::Stopped { variant: name.to_string(), step },
-            other => other,
+            // with several variants running at once, say which one failed
+            other => StudyError::InVariant { variant: name.to_string(), source: Box::new(other) },
         })?;
         Ok(VariantRun { name: name.to_string(), variant: v.clone(), state, wall_seconds: start.elapsed().as_secs_f64() })
     }
