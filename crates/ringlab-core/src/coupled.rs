@@ -313,6 +313,15 @@ pub fn solve_coupled(cfg: &Config, trace: Option<&PressureTrace>, inp: &CoupledI
         if n.fallback_steps > 0 {
             warnings.push(format!("{} ring film: {} steps fell back to Swift-Stieber cavitation (mass not conserved there)", ring_name(cfg, k), n.fallback_steps));
         }
+        if n.loose_fallback_steps > 0 {
+            warnings.push(format!(
+                "{} ring film: in {} of those steps the cavitation active set cycled and was accepted at a complementarity residual up to {:.1e} (limit {:.0e})",
+                ring_name(cfg, k),
+                n.loose_fallback_steps,
+                n.max_fallback_violation,
+                ringlab_film::reynolds::LAST_RESORT_VIOLATION_MAX
+            ));
+        }
         if n.saturated_steps > 0 {
             warnings.push(format!(
                 "{} ring film: in {} steps no film balanced the load (the face gas lifts the ring off, or an overload) - the gap was held",

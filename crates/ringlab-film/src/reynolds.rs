@@ -121,7 +121,22 @@ pub struct ReynoldsWorkspace {
     /// Largest θ − 1 accepted at a cavitated node by the relaxed ending of the last solve
     /// (0 when the active set settled exactly); see [`ReynoldsWorkspace::solve`].
     pub theta_excess: f64,
+    /// The solve is the cycle driver's last resort (Swift–Stieber after every mass-conserving
+    /// attempt failed): a cycling active set is accepted up to [`LAST_RESORT_VIOLATION_MAX`]
+    /// instead of 1e-6, and the violation is reported (`theta_excess`).
+    pub last_resort: bool,
+    /// Solves whose active set was accepted above 1e-6 as a last resort, and the largest
+    /// violation so accepted (the caller resets them; the load balance solves many times).
+    pub loose_accepts: u64,
+    pub max_loose_violation: f64,
 }
+
+/// Largest complementarity violation (relative to the pressure scale 1 + max gas pressure,
+/// or to the flux scale) at which a cycling Swift–Stieber active set of the last-resort step
+/// is accepted. At 80 bar of gas pressure 1e-4 is a node 800 Pa below the cavity pressure,
+/// against film pressures of tens of MPa: a load error of order 1e-5, in a step that already
+/// does not conserve mass. Every such step is counted and reported.
+pub const LAST_RESORT_VIOLATION_MAX: f64 = 1e-4;
 
 /// Most negative fill a cavitated node may end with (round-off of the linear solve).
 pub const THETA_DEFICIT_MAX: f64 = 1e-6;
@@ -175,6 +190,9 @@ impl ReynoldsWorkspace {
             solves: 0,
             linear_solves: 0,
             theta_excess: 0.0,
+            last_resort: false,
+            loose_accepts: 0,
+            max_loose_violation: 0.0,
         }
     }
 
@@ -472,7 +490,12 @@ impl ReynoldsWorkspace {
             // one node toggling back and forth for 6 iterations cannot settle: end now
             // rather than spending the whole budget
             let cycling = same_flips >= 6;
-            if (it >= max_iter || cycling) && worst <= 1e-6 {
+            let accept = if self.last_resort && inp.cavitation != Cavitation::Jfo { LAST_RESORT_VIOLATION_MAX } else { 1e-6 };
+            if (it >= max_iter || cycling) && worst <= accept {
+                if worst > 1e-6 {
+                    self.loose_accepts += 1;
+                    self.max_loose_violation = self.max_loose_violation.max(worst);
+                }
                 // cycling on violations at round-off level (relative to the pressure scale,
                 // or θ − 1): complementarity holds to 1e-6, accept the iterate
                 self.theta_excess = worst.max(f64::MIN_POSITIVE);

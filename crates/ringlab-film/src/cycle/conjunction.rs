@@ -162,6 +162,12 @@ pub struct StepCounts {
     pub substepped_steps: usize,
     /// Steps that fell back to Swift–Stieber cavitation (mass not conserved in that step).
     pub fallback_steps: usize,
+    /// Of those, steps whose cycling active set was accepted above 1e-6 (up to
+    /// `reynolds::LAST_RESORT_VIOLATION_MAX`), and the largest violation accepted.
+    #[serde(default)]
+    pub loose_fallback_steps: usize,
+    #[serde(default)]
+    pub max_fallback_violation: f64,
     /// Steps where no gap balanced the load: the gap was held at the search bound
     /// (1e-10 m: load above the film's and asperities' capacity; 1e-3 m: the ring lifts
     /// off) or at a jump of the carried load.

@@ -83,10 +83,19 @@ fn substeps_or_fallback(
         }
     }
     ws.cavitation_override = Some(Cavitation::Reynolds);
+    ws.rey.last_resort = true;
+    ws.rey.loose_accepts = 0;
+    ws.rey.max_loose_violation = 0.0;
     let r = solve_load(ring, ws, state, s, 1.0 / s.dt_s, k);
+    ws.rey.last_resort = false;
     ws.cavitation_override = None;
     if r.is_ok() {
         counts.fallback_steps += 1;
+        // any solve of the step's load balance accepted loosely counts the step
+        if ws.rey.loose_accepts > 0 {
+            counts.loose_fallback_steps += 1;
+            counts.max_fallback_violation = counts.max_fallback_violation.max(ws.rey.max_loose_violation);
+        }
     }
     r
 }
