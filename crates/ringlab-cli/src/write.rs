@@ -39,6 +39,23 @@ pub fn finish_study(out: &OutputDir, files: &StudyFiles, json: bool, study: &str
     print_summary(&Value::Object(summary), json, out.path())
 }
 
+/// The end of a study that writes a report (`run`, `compare`): summary.json and
+/// warnings.json, the warnings on stderr, report.html unless `no_report`, the folder marked
+/// complete, then the summary printed.
+pub fn finish_with_report(out: &OutputDir, summary: &Value, warnings: &[String], no_report: bool, json: bool) -> Result<(), CliError> {
+    out.write_json("summary.json", summary)?;
+    out.write_json("warnings.json", &warnings)?;
+    for w in warnings {
+        crate::errln!("warning: {w}");
+    }
+    if !no_report {
+        crate::commands::report::build_report(out.path())?;
+        out.record("report.html")?;
+    }
+    out.complete()?;
+    print_summary(summary, json, out.path())
+}
+
 /// `--json`: the summary object on stdout; otherwise its tables and headline numbers
 /// ([`crate::summary_table`]).
 pub fn print_summary(summary: &Value, json: bool, folder: &Path) -> Result<(), CliError> {

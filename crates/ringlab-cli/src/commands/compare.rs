@@ -112,15 +112,5 @@ pub fn run(a: &CompareArgs) -> Result<(), CliError> {
     summary.insert("study".into(), Value::from("compare"));
     summary.insert("ringlab_version".into(), Value::from(env!("CARGO_PKG_VERSION")));
     let warnings = schedule_warnings(&runs);
-    out.write_json("summary.json", &summary)?;
-    out.write_json("warnings.json", &warnings)?;
-    for w in &warnings {
-        crate::errln!("warning: {w}");
-    }
-    if !a.no_report {
-        crate::commands::report::build_report(out.path())?;
-        out.record("report.html")?;
-    }
-    out.complete()?;
-    crate::write::print_summary(&Value::Object(summary), a.flags.json, out.path())
+    crate::write::finish_with_report(&out, &Value::Object(summary), &warnings, a.no_report, a.flags.json)
 }

@@ -212,18 +212,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
     summary["ringlab_version"] = serde_json::json!(env!("CARGO_PKG_VERSION"));
     runout::overlay_plots(&out, &done, opts.measured.as_ref(), a.flags.png)?;
     let warnings = study.warnings(&done);
-    out.write_json("summary.json", &summary)?;
-    out.write_json("warnings.json", &warnings)?;
-    for w in &warnings {
-        crate::errln!("warning: {w}");
-    }
-    if !a.no_report {
-        crate::commands::report::build_report(out.path())?;
-        out.record("report.html")?;
-    }
-    out.complete()?;
-    crate::write::print_summary(&summary, a.flags.json, out.path())?;
-    Ok(())
+    crate::write::finish_with_report(&out, &summary, &warnings, a.no_report, a.flags.json)
 }
 
 /// The saved state of a variant (with --resume), if there is one.

@@ -8,7 +8,7 @@
 mod bbd;
 mod composite;
 mod factorial;
-mod lhs;
+pub(crate) mod lhs;
 
 pub use bbd::box_behnken;
 pub use composite::{central_composite, orthogonal_alpha, rotatable_alpha, CompositeKind};

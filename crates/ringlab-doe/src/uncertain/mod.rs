@@ -18,17 +18,7 @@ use crate::rng::SplitMix64;
 /// The place inside a stratum is `(m + 0.5) / 2⁵³` for a random 53-bit `m`, never 0 nor 1,
 /// so the inverse CDF of an unbounded distribution stays finite.
 pub fn unit_hypercube(n: usize, k: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut rng = SplitMix64::new(seed);
-    let mut pts = vec![vec![0.0; k]; n];
-    let mut perm: Vec<usize> = (0..n).collect();
-    for j in 0..k {
-        rng.shuffle(&mut perm);
-        for (i, p) in pts.iter_mut().enumerate() {
-            let u = ((rng.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64;
-            p[j] = (perm[i] as f64 + u) / n as f64;
-        }
-    }
-    pts
+    crate::design::lhs::stratified(n, k, seed, |rng: &mut SplitMix64| ((rng.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64)
 }
 
 /// The rows of [`unit_hypercube`] mapped through each column's distribution.
